@@ -202,49 +202,58 @@ static int cmd_describe(const options *o) {
   return EXIT_OK;
 }
 
+/* The built cases of a scenario: models and their results. */
+typedef struct built_cases {
+  fz_model **models;
+  fz_run_result *res;
+  int n;
+} built_cases;
+
+static void built_free(built_cases *b) {
+  for (int i = 0; i < b->n; ++i) {
+    fz_model_free(b->models[i]);
+    fz_run_result_clear(&b->res[i]);
+  }
+  free(b->models);
+  free(b->res);
+  memset(b, 0, sizeof *b);
+}
+
 /* Validate everything but the solve: scenario, plugins, parameters, and the
- * model build (thickness laws, constraints). */
-static int check_scenario(const options *o, const char *file, fz_registry *r,
-                          fz_scenario **out) {
+ * model build (thickness laws, constraints). The models are kept in @p b
+ * for `run` (so nothing is built twice), freed when @p b is NULL. */
+static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
+                          built_cases *b) {
   fz_error err = {0};
   fz_scenario *s = fz_scenario_load(file, &err);
+  built_cases local = {0};
   if (!s) {
     fprintf(stderr, "%s\n", err.msg);
     return EXIT_FAIL;
   }
-  for (int i = 0; i < s->ncases; ++i) {
-    const fz_case *c = &s->cases[i];
-    const fz_plugin_entry *e = fz_registry_find(r, c->plugin);
-    double params[64];
-    fz_model *m;
-    if (!e) {
-      fprintf(stderr,
-              "%s:%u:%u: no hinge plugin named '%s' (see 'flexzoo list')\n",
-              file, c->plugin_mark.line, c->plugin_mark.col, c->plugin);
-      fz_scenario_free(s);
-      return EXIT_FAIL;
-    }
-    if (e->type->nparams > 64 ||
-        fz_case_params(c, e->type, file, params, &err) < 0) {
-      fprintf(stderr, "%s\n", err.msg);
-      fz_scenario_free(s);
-      return EXIT_FAIL;
-    }
-    if (fz_case_check_solver(c, file, &err) < 0) {
-      fprintf(stderr, "%s\n", err.msg);
-      fz_scenario_free(s);
-      return EXIT_FAIL;
-    }
-    m = fz_model_new(e->type, params, &c->material, c->depth, &c->disc, &err);
-    if (!m) {
-      fprintf(stderr, "%s:%u:%u: case '%s': %s\n", file, c->hinge_mark.line,
-              c->hinge_mark.col, c->name, err.msg);
-      fz_scenario_free(s);
-      return EXIT_FAIL;
-    }
-    fz_model_free(m);
+  local.models = calloc((size_t)s->ncases, sizeof *local.models);
+  local.res = calloc((size_t)s->ncases, sizeof *local.res);
+  if (!local.models || !local.res) {
+    fprintf(stderr, "flexzoo: out of memory\n");
+    built_free(&local);
+    fz_scenario_free(s);
+    return EXIT_FAIL;
   }
-  (void)o;
+  for (int i = 0; i < s->ncases; ++i) {
+    local.models[i] =
+        fz_case_build(&s->cases[i], r, file, &local.res[i], &err);
+    if (!local.models[i]) {
+      fprintf(stderr, "%s\n", err.msg);
+      built_free(&local);
+      fz_scenario_free(s);
+      return EXIT_FAIL;
+    }
+    local.n = i + 1;
+  }
+  if (b)
+    *b = local;
+  else
+    built_free(&local);
   *out = s;
   return EXIT_OK;
 }
@@ -257,7 +266,7 @@ static int cmd_check(const options *o) {
     return usage_error("check needs one scenario file", NULL);
   if (!(r = open_registry(o, 0)))
     return EXIT_FAIL;
-  rc = check_scenario(o, o->args[0], r, &s);
+  rc = check_scenario(o->args[0], r, &s, NULL);
   if (rc == EXIT_OK && !o->quiet)
     printf("%s: ok, %d case%s\n", o->args[0], s->ncases,
            s->ncases == 1 ? "" : "s");
@@ -310,12 +319,13 @@ static int write_file(const char *dir, const char *name, const char *ext,
 static int cmd_run(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
+  built_cases b = {0};
   int rc, progress = !o->quiet && isatty(STDERR_FILENO), any_plots = 0;
   if (o->nargs != 1)
     return usage_error("run needs one scenario file", NULL);
   if (!(r = open_registry(o, 0)))
     return EXIT_FAIL;
-  rc = check_scenario(o, o->args[0], r, &s);
+  rc = check_scenario(o->args[0], r, &s, &b);
   if (rc != EXIT_OK) {
     fz_registry_free(r);
     return rc;
@@ -323,33 +333,38 @@ static int cmd_run(const options *o) {
   if (make_dirs(o->outdir) < 0) {
     fprintf(stderr, "flexzoo: cannot create output directory %s: %s\n",
             o->outdir, strerror(errno));
+    built_free(&b);
     fz_scenario_free(s);
     fz_registry_free(r);
     return EXIT_FAIL;
   }
   for (int i = 0; i < s->ncases && rc == EXIT_OK; ++i) {
     const fz_case *c = &s->cases[i];
-    fz_run_result res;
+    fz_run_result *res = &b.res[i];
     fz_error err = {0};
     if (progress)
       fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
-    if (fz_case_run(c, r, o->args[0], &res, &err) < 0) {
+    if (fz_case_solve(c, b.models[i], o->args[0], res, &err) < 0) {
       if (progress)
         fputc('\n', stderr);
       fprintf(stderr, "%s\n", err.msg);
       rc = EXIT_FAIL;
     } else {
       if (progress)
-        fprintf(stderr, " %zu rows, %.3g s CPU\n", res.nsamples,
-                res.time_build + res.time_solve);
+        fprintf(stderr, " %zu rows, %.3g s CPU\n", res->nsamples,
+                res->time_build + res->time_solve);
       if (((c->output.formats & FZ_FMT_CSV) &&
-           write_file(o->outdir, c->name, "csv", c, &res, fz_write_csv) < 0) ||
-          write_file(o->outdir, c->name, "json", c, &res, fz_write_json) < 0)
+           write_file(o->outdir, c->name, "csv", c, res, fz_write_csv) < 0) ||
+          write_file(o->outdir, c->name, "json", c, res, fz_write_json) < 0)
         rc = EXIT_FAIL;
       any_plots |= c->output.plots;
     }
-    fz_run_result_clear(&res);
+    /* Done with this case: its memory goes before the next one runs. */
+    fz_model_free(b.models[i]);
+    b.models[i] = NULL;
+    fz_run_result_clear(res);
   }
+  built_free(&b);
   if (rc == EXIT_OK && any_plots) {
     /* Scripts first (they need only the CSVs), then the pictures. */
     fz_error err = {0};

@@ -30,6 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
@@ -47,6 +48,11 @@
 /* Skip the check when the dense Jacobian would exceed this many entries
  * (no model the builder accepts comes near it). */
 #define CHECK_MAX_ENTRIES (8u << 20)
+/* The quick certificate: when the smallest eigenvalue of A^T A exceeds
+ * this times the largest (singular values 1e-4 apart, far above both
+ * CHECK_RTOL and the round-off of forming A^T A), A has no null direction
+ * and the SVD, which is only needed to name culprits, is skipped. */
+#define CHECK_GRAM_RTOL 1e-8
 #define MAX_NAMED 6
 
 /* Reference arc-length fraction of a constraint site. */
@@ -106,12 +112,51 @@ static double block_share(const double *share, size_t from, size_t n) {
 /* Null directions of the M x N matrix A (M >= N, destroyed): the number of
  * singular values below CHECK_RTOL times the largest, and each column's
  * share of that null space added into share[0..N). */
+/* 1 when A (M x N) certainly has full column rank: the eigenvalues of
+ * its Gram matrix, a few times cheaper than the SVD (the constraint
+ * Jacobian of a regular model is checked in microseconds). */
+static int full_rank_quick(const double *A, size_t M, size_t N) {
+  double *G = calloc(N * N, sizeof *G), *ev = malloc(N * sizeof *ev);
+  gsl_eigen_symm_workspace *ws = gsl_eigen_symm_alloc(N);
+  int ok = 0;
+  if (G && ev && ws) {
+    double lmin = HUGE_VAL, lmax = 0.0;
+    for (size_t i = 0; i < M; ++i) { /* G += a_i a_i^T, upper triangle */
+      const double *a = A + i * N;
+      for (size_t r = 0; r < N; ++r)
+        if (a[r] != 0.0)
+          for (size_t c = r; c < N; ++c)
+            G[r * N + c] += a[r] * a[c];
+    }
+    for (size_t r = 0; r < N; ++r)
+      for (size_t c = 0; c < r; ++c)
+        G[r * N + c] = G[c * N + r];
+    gsl_matrix_view g = gsl_matrix_view_array(G, N, N);
+    gsl_vector_view e = gsl_vector_view_array(ev, N);
+    if (gsl_eigen_symm(&g.matrix, &e.vector, ws) == 0) {
+      for (size_t k = 0; k < N; ++k) {
+        lmin = fmin(lmin, ev[k]);
+        lmax = fmax(lmax, ev[k]);
+      }
+      ok = lmax > 0.0 && lmin > CHECK_GRAM_RTOL * lmax;
+    }
+  }
+  free(G);
+  free(ev);
+  if (ws)
+    gsl_eigen_symm_free(ws);
+  return ok;
+}
+
 static int null_share(double *A, size_t M, size_t N, double *share,
                       size_t *nnull, fz_error *err) {
-  double *V = malloc(N * N * sizeof *V), *S = malloc(N * sizeof *S);
-  double smax = 0.0;
+  double *V, *S, smax = 0.0;
   int st;
   *nnull = 0;
+  if (full_rank_quick(A, M, N))
+    return 0;
+  V = malloc(N * N * sizeof *V);
+  S = malloc(N * sizeof *S);
   if (!V || !S) {
     free(V);
     free(S);

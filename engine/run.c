@@ -125,16 +125,13 @@ int fz_case_check_solver(const fz_case *c, const char *file, fz_error *err) {
   return 0;
 }
 
-int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
-                fz_run_result *res, fz_error *err) {
+fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
+                        const char *file, fz_run_result *res, fz_error *err) {
   const fz_plugin_entry *pe = fz_registry_find(reg, c->plugin);
-  double *params = res->params, pivot[2], t0;
   fz_model *m;
-  collect col;
-  int rc;
+  double t0;
 
   memset(res, 0, sizeof *res);
-  params = res->params;
   if (!pe) {
     char list[512] = "";
     for (size_t j = 0; j < fz_registry_count(reg); ++j) {
@@ -142,60 +139,80 @@ int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
       strncat(list, fz_registry_get(reg, j)->type->name,
               sizeof list - strlen(list) - 1);
     }
-    return fz_error_set(err, -1,
-                        "%s:%u:%u: no hinge plugin named '%s' (found: %s)",
-                        file, c->plugin_mark.line, c->plugin_mark.col,
-                        c->plugin, list[0] ? list : "none");
+    fz_error_set(err, -1, "%s:%u:%u: no hinge plugin named '%s' (found: %s)",
+                 file, c->plugin_mark.line, c->plugin_mark.col, c->plugin,
+                 list[0] ? list : "none");
+    return NULL;
   }
   snprintf(res->plugin_file, sizeof res->plugin_file, "%s", pe->file);
   res->type = pe->type;
-  if (pe->type->nparams > sizeof res->params / sizeof res->params[0])
-    return fz_error_set(err, -1, "%s: too many parameters", pe->file);
-  if ((rc = fz_case_params(c, pe->type, file, params, err)) < 0)
-    return rc;
-  if ((rc = fz_case_check_solver(c, file, err)) < 0)
-    return rc;
+  if (pe->type->nparams > sizeof res->params / sizeof res->params[0]) {
+    fz_error_set(err, -1, "%s: too many parameters", pe->file);
+    return NULL;
+  }
+  if (fz_case_params(c, pe->type, file, res->params, err) < 0 ||
+      fz_case_check_solver(c, file, err) < 0)
+    return NULL;
 
   t0 = fz_cputime();
-  m = fz_model_new(pe->type, params, &c->material, c->depth, &c->disc, err);
+  m = fz_model_new(pe->type, res->params, &c->material, c->depth, &c->disc,
+                   err);
+  /* Mass matrices exist only where they are needed. */
+  if (m && (c->solver.kind == FZ_SOLVER_DYNAMIC ||
+            (c->output.quantities & FZ_Q_FREQUENCIES)) &&
+      fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
+    fz_model_free(m);
+    m = NULL;
+  }
   res->time_build = fz_cputime() - t0;
   if (!m) {
-    fz_error_prefix(err, "%.512s: case '%s': ", file, c->name);
-    return -1;
+    fz_error_prefix(err, "%.512s:%u:%u: case '%s': ", file, c->hinge_mark.line,
+                    c->hinge_mark.col, c->name);
+    return NULL;
   }
   res->ndof = fz_model_ndof(m);
   res->nconstraints = fz_model_nconstraints(m);
   res->order = fz_quantities_order(c->output.quantities);
   res->dynamic = c->solver.kind == FZ_SOLVER_DYNAMIC;
+  return m;
+}
+
+int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
+                  fz_run_result *res, fz_error *err) {
+  const int flags =
+      res->order |
+      ((c->output.quantities & FZ_Q_FREQUENCIES) ? FZ_PATH_FREQUENCIES : 0);
+  double pivot[2], t0;
+  collect col;
+  int rc;
+
   fz_model_pivot(m, pivot);
   col.res = res;
   col.pivot = pivot;
-  /* Mass matrices exist only where they are needed. */
-  if ((res->dynamic || (c->output.quantities & FZ_Q_FREQUENCIES)) &&
-      fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
-    fz_model_free(m);
-    fz_error_prefix(err, "%.512s: case '%s': ", file, c->name);
-    return -1;
-  }
   t0 = fz_cputime();
-  {
-    const int flags =
-        res->order |
-        ((c->output.quantities & FZ_Q_FREQUENCIES) ? FZ_PATH_FREQUENCIES : 0);
-    if (res->dynamic)
-      rc = fz_dynamic_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
-                          on_point, &col, &res->stats, res->energy, err);
-    else
-      rc = fz_static_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
-                         on_point, &col, &res->stats, err);
-  }
+  if (res->dynamic)
+    rc = fz_dynamic_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
+                        on_point, &col, &res->stats, res->energy, err);
+  else
+    rc = fz_static_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
+                       on_point, &col, &res->stats, err);
   res->time_solve = fz_cputime() - t0;
-  fz_model_free(m);
   if (rc < 0) {
     fz_error_prefix(err, "%.512s: case '%s': ", file, c->name);
     return -1;
   }
   return 0;
+}
+
+int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
+                fz_run_result *res, fz_error *err) {
+  fz_model *m = fz_case_build(c, reg, file, res, err);
+  int rc;
+  if (!m)
+    return -1;
+  rc = fz_case_solve(c, m, file, res, err);
+  fz_model_free(m);
+  return rc;
 }
 
 void fz_run_result_clear(fz_run_result *res) {

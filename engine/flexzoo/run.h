@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 
+#include <flexzoo/model.h>
 #include <flexzoo/registry.h>
 #include <flexzoo/scenario.h>
 #include <flexzoo/solver.h>
@@ -65,7 +66,23 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
  */
 int fz_case_check_solver(const fz_case *c, const char *file, fz_error *err);
 
-/** Run case @p c; @p file is the scenario path (for messages). */
+/**
+ * Resolve case @p c's plugin, check its parameters and solver settings and
+ * build its model (with the mass matrices when the case needs them). Fills
+ * the settings part of @p res. Returns the model, or NULL with
+ * "FILE:LINE:COL: case 'NAME': reason" in @p err. Building every case
+ * before solving any is how `flexzoo run` refuses a bad scenario up front
+ * without building twice.
+ */
+fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
+                        const char *file, fz_run_result *res, fz_error *err);
+
+/** Solve case @p c on the model fz_case_build made for it into @p res
+ * (filled by fz_case_build); the model is not freed. */
+int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
+                  fz_run_result *res, fz_error *err);
+
+/** Build and solve case @p c; @p file is the scenario path (for messages). */
 int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
                 fz_run_result *res, fz_error *err);
 
