@@ -97,8 +97,9 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   if (!k)
     return NULL;
   k->N = N;
-  for (size_t i = 0; i < N * N; ++i)
-    nnz += pattern[i] != 0.0 || pattern[(i % N) * N + i / N] != 0.0;
+  for (size_t i = 0; i < N; ++i)
+    for (size_t j = 0; j < N; ++j)
+      nnz += pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0;
   ptr = calloc(N + 1, sizeof *ptr);
   adj = malloc((nnz + 1) * sizeof *adj);
   inv = malloc(N * sizeof *inv);

@@ -37,6 +37,11 @@
  * derivative of the tangent stiffness that x'' needs. */
 #define DIFF1_STEP 1e-4
 #define DIFF2_STEP 1.5e-2
+/* Converged points the predictor extrapolates through (a polynomial of
+ * degree PRED_POINTS - 1). */
+#ifndef PRED_POINTS
+#define PRED_POINTS 6
+#endif
 
 enum {
   NEWTON_OK = 0,
@@ -68,6 +73,9 @@ typedef struct walk {
   double *dtan;     /* tangent for the output, refined at x */
   double theta_prev;
   int have_prev;
+  double *hist; /* the last PRED_POINTS converged points, oldest first */
+  double hist_theta[PRED_POINTS];
+  int nhist;
 } walk;
 
 /* Scaled size of a Newton update: positions relative to the model size,
@@ -92,6 +100,19 @@ static int all_finite(const double *v, size_t n) {
     if (!isfinite(v[i]))
       return 0;
   return 1;
+}
+
+/* Remember the converged point x at theta for the predictor. */
+static void history_push(walk *w, double theta) {
+  const size_t n = w->N;
+  if (w->nhist == PRED_POINTS) {
+    memmove(w->hist, w->hist + n, (PRED_POINTS - 1) * n * sizeof *w->hist);
+    memmove(w->hist_theta, w->hist_theta + 1,
+            (PRED_POINTS - 1) * sizeof *w->hist_theta);
+    --w->nhist;
+  }
+  memcpy(w->hist + (size_t)w->nhist * n, w->x, n * sizeof *w->x);
+  w->hist_theta[w->nhist++] = theta;
 }
 
 /* Assemble K (and F) at x and factor it. */
@@ -279,7 +300,9 @@ static int derivatives(walk *w, double theta, int order) {
     w->dtan[w->ndof + w->drive_row] = -1.0;
     fz_kkt_solve(w->kkt, w->dtan);
   } else {
-    memcpy(w->dtan, w->tan, w->N * sizeof *w->tan);
+    memset(w->dtan, 0, w->N * sizeof *w->dtan);
+    w->dtan[w->ndof + w->drive_row] = -1.0;
+    fz_kkt_solve(w->kkt, w->dtan);
   }
   refine(w, theta, w->dtan, NULL, 1.0);
   if (order >= 2)
@@ -379,10 +402,33 @@ static int walk_to(walk *w, double *theta, double target, double *h,
     const double dth = th1 - *theta;
     int iters = 0, status;
     memcpy(w->xsave, w->x, w->N * sizeof *w->x);
-    /* Predictor: Taylor with the tangent, plus a second-order term from
-     * the change of the last two tangents when their secant is long enough
-     * to mean something. */
-    if (w->have_prev && fabs(*theta - w->theta_prev) >= 0.25 * fabs(dth)) {
+    /* Predictor: once there are enough converged points, the polynomial
+     * through them (Lagrange form), of error O(h^PRED_POINTS) and free.
+     * (The tangent from Newton's last matrix is no substitute: that matrix
+     * was taken at the predicted point, and the axial stiffness, 12 L^2/t^2
+     * times the bending one, makes the tangent's error far larger than the
+     * matrix's: at converged settings the predicted point came out 1e-3 off
+     * and most steps needed a second factorisation.) Before that: Taylor
+     * with the tangent, plus a second-order term from the change of the
+     * last two tangents when their secant is long enough to mean
+     * something. */
+    if (w->nhist == PRED_POINTS) {
+      double l[PRED_POINTS];
+      for (int i = 0; i < PRED_POINTS; ++i) {
+        l[i] = 1.0;
+        for (int j = 0; j < PRED_POINTS; ++j)
+          if (j != i)
+            l[i] *= (th1 - w->hist_theta[j]) /
+                    (w->hist_theta[i] - w->hist_theta[j]);
+      }
+      for (size_t i = 0; i < w->N; ++i) {
+        double v = 0.0;
+        for (int k = 0; k < PRED_POINTS; ++k)
+          v += l[k] * w->hist[(size_t)k * w->N + i];
+        w->x[i] = v;
+      }
+    } else if (w->have_prev &&
+               fabs(*theta - w->theta_prev) >= 0.25 * fabs(dth)) {
       const double c = 0.5 * dth * dth / (*theta - w->theta_prev);
       for (size_t i = 0; i < w->N; ++i)
         w->x[i] += dth * w->tan[i] + c * (w->tan[i] - w->tan_prev[i]);
@@ -428,15 +474,19 @@ static int walk_to(walk *w, double *theta, double target, double *h,
     w->theta_prev = *theta;
     w->have_prev = 1;
     *theta = th1;
-    /* Newton's last matrix was taken one update before x. After a slow
-     * convergence that update may not be small: factor at x itself. */
-    if (iters > 3 && factor_at(w, th1, NULL))
-      return fz_error_set(
-          err, -1,
-          "the KKT matrix is singular at theta = %.6g deg (pivot ratio "
-          "%.2g): a bifurcation or limit point of the equilibrium path",
-          th1 / DEG, w->pivot_ratio);
-    tangent(w);
+    history_push(w, th1);
+    if (w->nhist < PRED_POINTS) {
+      /* The tangent predicts the next step. Newton's last matrix was taken
+       * one update before x; after a slow convergence that update may not
+       * be small: factor at x itself. */
+      if (iters > 3 && factor_at(w, th1, NULL))
+        return fz_error_set(
+            err, -1,
+            "the KKT matrix is singular at theta = %.6g deg (pivot ratio "
+            "%.2g): a bifurcation or limit point of the equilibrium path",
+            th1 / DEG, w->pivot_ratio);
+      tangent(w);
+    }
     if (step >= *h && iters <= 4)
       *h = fmin(hmax, 1.5 * *h);
     else if (iters > 8)
@@ -511,13 +561,14 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
                         "bad drive: from %g deg to %g deg every %g deg",
                         drive->from_deg, drive->to_deg, every_deg);
   /* All vectors of the walk in one block, allocated once. */
-  w.block = calloc(13 * w.N, sizeof *w.block);
+  w.block = calloc((13 + PRED_POINTS) * w.N, sizeof *w.block);
   if (w.block) {
     double **vec[] = {&w.x,        &w.xsave, &w.F,     &w.dx, &w.tan,
                       &w.tan_prev, &w.dtan,  &w.xpred, &w.xs, &w.Fp,
                       &w.Fm,       &w.rhs,   &w.acc};
     for (size_t i = 0; i < sizeof vec / sizeof vec[0]; ++i)
       *vec[i] = w.block + i * w.N;
+    w.hist = w.block + 13 * w.N;
     w.kkt = fz_model_kkt_workspace(m, w.x, w.F);
   }
   if (!w.block || !w.kkt) {
@@ -541,6 +592,7 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
    * is the floor of the relative convergence test. */
   for (size_t i = w.ndof; i < w.N; ++i)
     w.lam_floor = fmax(w.lam_floor, 1e-6 * fabs(w.tan[i]));
+  history_push(&w, 0.0);
 
   h = fmin(hmax, every);
   if (from != 0.0 && (rc = walk_to(&w, &theta, from, &h, hmax, err)) < 0)
