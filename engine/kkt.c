@@ -16,10 +16,12 @@ struct fz_kkt {
   double *dense;  /* N x N assembly buffer, zero outside assembly */
   size_t nnz;
   size_t *src, *dst; /* pattern: dense index -> band index */
+  size_t *srow;      /* pattern: new row of each entry */
   double *band;      /* N x W: row i holds columns i - b .. i + 2b */
   double *scale;     /* symmetric equilibration D, by new index */
   size_t *perm;      /* perm[new] = old */
   size_t *piv;
+  double *rpiv; /* reciprocal pivots, for the back-substitution */
   double *work;
   size_t *last0; /* last structural column of each (new) row */
   size_t *last;  /* the same during elimination (fill from pivoting) */
@@ -106,12 +108,15 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   k->perm = malloc(N * sizeof *k->perm);
   k->src = malloc((nnz + N) * sizeof *k->src);
   k->dst = malloc((nnz + N) * sizeof *k->dst);
+  k->srow = malloc((nnz + N) * sizeof *k->srow);
   k->dense = calloc(N * N, sizeof *k->dense);
   k->scale = malloc(N * sizeof *k->scale);
   k->piv = malloc(N * sizeof *k->piv);
+  k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
-  if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->dense ||
-      !k->scale || !k->piv || !k->work) {
+  if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->srow ||
+      !k->dense ||
+      !k->scale || !k->piv || !k->rpiv || !k->work) {
     free(ptr);
     free(adj);
     free(inv);
@@ -150,6 +155,7 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
       if (i == j || pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0) {
         k->src[nnz] = i * N + j;
         k->dst[nnz] = BAND(k, inv[i], inv[j]);
+        k->srow[nnz] = inv[i];
         ++nnz;
         if (inv[j] > k->last0[inv[i]])
           k->last0[inv[i]] = inv[j];
@@ -171,12 +177,14 @@ void fz_kkt_free(fz_kkt *k) {
   free(k->dense);
   free(k->src);
   free(k->dst);
+  free(k->srow);
   free(k->band);
   free(k->last0);
   free(k->last);
   free(k->scale);
   free(k->perm);
   free(k->piv);
+  free(k->rpiv);
   free(k->work);
   free(k);
 }
@@ -188,32 +196,40 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
   const size_t N = k->N, b = k->b, W = k->W;
   double *B = k->band, umin = HUGE_VAL, umax = 0.0;
 
+  double *w1 = k->scale, *w2 = k->work;
   memset(B, 0, N * W * sizeof *B);
+  memset(w1, 0, N * sizeof *w1);
+  /* Scatter into the band, taking the row maxima on the way. */
   for (size_t e = 0; e < k->nnz; ++e) {
-    B[k->dst[e]] = k->dense[k->src[e]];
+    const double v = k->dense[k->src[e]];
+    const size_t r = k->srow[e];
+    B[k->dst[e]] = v;
     k->dense[k->src[e]] = 0.0;
+    w1[r] = dmax(w1[r], fabs(v));
   }
-  /* Symmetric equilibration D K D (two Ruiz sweeps): every row and column
-   * scaled by the inverse square root of its largest entry. K is
-   * symmetric, so row and column maxima agree and one pass over the rows
-   * serves both. */
+  /* Symmetric equilibration D K D, two Ruiz sweeps: every row and column
+   * scaled by the inverse square root of its largest entry, twice. K is
+   * symmetric, so row and column maxima agree. The second sweep's maxima
+   * are taken from the first's scaling without applying it, so the band
+   * is rescaled once, by the product. */
   for (size_t i = 0; i < N; ++i)
-    k->scale[i] = 1.0;
-  for (int sweep = 0; sweep < 2; ++sweep) {
-    for (size_t i = 0; i < N; ++i) {
-      double mx = 0.0;
-      const double *row = B + i * W;
-      for (size_t c = 0; c <= 2 * b; ++c)
-        mx = dmax(mx, fabs(row[c]));
-      k->work[i] = mx > 0.0 ? 1.0 / sqrt(mx) : 1.0;
-    }
-    for (size_t i = 0; i < N; ++i) {
-      const size_t j0 = i > b ? i - b : 0, j1 = i + b < N ? i + b : N - 1;
-      double *row = B + BAND(k, i, 0);
-      for (size_t j = j0; j <= j1; ++j)
-        row[j] *= k->work[i] * k->work[j];
-      k->scale[i] *= k->work[i];
-    }
+    w1[i] = w1[i] > 0.0 ? 1.0 / sqrt(w1[i]) : 1.0;
+  for (size_t i = 0; i < N; ++i) {
+    const size_t j0 = i > b ? i - b : 0, j1 = i + b < N ? i + b : N - 1;
+    const double *row = B + BAND(k, i, 0);
+    double mx = 0.0;
+    for (size_t j = j0; j <= j1; ++j)
+      mx = dmax(mx, fabs(row[j]) * w1[j]);
+    mx *= w1[i];
+    w2[i] = w1[i] * (mx > 0.0 ? 1.0 / sqrt(mx) : 1.0);
+  }
+  memcpy(k->scale, w2, N * sizeof *w2);
+  for (size_t i = 0; i < N; ++i) {
+    const size_t j0 = i > b ? i - b : 0, j1 = i + b < N ? i + b : N - 1;
+    const double di = k->scale[i];
+    double *row = B + BAND(k, i, 0);
+    for (size_t j = j0; j <= j1; ++j)
+      row[j] *= di * k->scale[j];
   }
   memcpy(k->last, k->last0, N * sizeof *k->last);
   for (size_t c = 0; c < N; ++c) {
@@ -242,15 +258,18 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
     pv = B[BAND(k, c, c)];
     umin = fabs(pv) < umin ? fabs(pv) : umin;
     umax = dmax(umax, fabs(pv));
-    if (pv == 0.0)
+    if (pv == 0.0) {
+      k->rpiv[c] = 0.0;
       continue; /* singular; reported below, the solve is not used */
+    }
+    k->rpiv[c] = 1.0 / pv;
     {
       /* Only the structural extent of the pivot row (tracked through
        * pivoting) is swept, not the whole 2b of the fill bound. */
-      const double *Bc = B + BAND(k, c, 0);
+      const double *Bc = B + BAND(k, c, 0), rp = k->rpiv[c];
       const size_t end = k->last[c] < clast ? k->last[c] : clast;
       for (size_t r = c + 1; r <= rlast; ++r) {
-        double *Br = B + BAND(k, r, 0), l = Br[c] / pv;
+        double *Br = B + BAND(k, r, 0), l = Br[c] * rp;
         if (l == 0.0)
           continue;
         Br[c] = l;
@@ -283,10 +302,12 @@ static void lu_solve(const fz_kkt *k, double *y) {
   for (size_t c = N; c-- > 0;) { /* U, row c spans c .. last[c] */
     const size_t clast = k->last[c];
     const double *Bc = B + BAND(k, c, 0);
-    double s = y[c];
-    for (size_t j = c + 1; j <= clast; ++j)
-      s -= Bc[j] * y[j];
-    y[c] = s / Bc[c];
+    double s = 0.0;
+    /* Farthest first: only the last term waits for y[c + 1], so the rows'
+     * sums overlap instead of forming one long dependency chain. */
+    for (size_t j = clast; j > c; --j)
+      s += Bc[j] * y[j];
+    y[c] = (y[c] - s) * k->rpiv[c];
   }
 }
 
