@@ -301,7 +301,7 @@ static int write_file(const char *dir, const char *name, const char *ext,
   FILE *f;
   int rc;
   snprintf(path, sizeof path, "%s/%s.%s", dir, name, ext);
-  if (!(f = fopen(path, "w"))) {
+  if (!(f = fz_output_open(path))) {
     fprintf(stderr, "flexzoo: cannot write %s: %s\n", path, strerror(errno));
     return -1;
   }

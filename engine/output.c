@@ -2,10 +2,20 @@
  * (settings, what was computed, cost, and optionally the rows). */
 #include <config.h>
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <flexzoo/run.h>
+
+FILE *fz_output_open(const char *path) {
+  /* unlink, not remove: a directory in the way must stay and fail. */
+  if (unlink(path) != 0 && errno != ENOENT)
+    return NULL;
+  return fopen(path, "w");
+}
 
 /* The time column is there in dynamic mode only. */
 #define COL_DYNAMIC (1u << 30)

@@ -22,6 +22,7 @@
 
 #include <flexzoo/flexzoo.h>
 #include <flexzoo/plot.h>
+#include <flexzoo/run.h>
 
 #define PATH_BUF 4096
 
@@ -585,7 +586,7 @@ int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
       free(p);
       return -1;
     }
-    if (!(f = fopen(path, "w"))) {
+    if (!(f = fz_output_open(path))) {
       fz_error_set(err, -1, "cannot write %s: %s", path, strerror(errno));
       free(p);
       return -1;

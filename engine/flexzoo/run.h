@@ -90,6 +90,16 @@ int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
 void fz_run_result_clear(fz_run_result *res);
 
 /** CSV: header line, then one row per sample with the requested columns. */
+/**
+ * Open @p path to write a fresh file. An existing file is removed first,
+ * not truncated: rewriting a file whose blocks the file system has not yet
+ * committed costs 0.5 ms on ext4 with online discard (measured; a rerun
+ * of the paper's five hinges spent more time there than solving), and a
+ * symbolic link is replaced rather than written through. NULL with errno
+ * set on failure.
+ */
+FILE *fz_output_open(const char *path);
+
 int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res);
 /** JSON: the case's settings, what was computed, cost, and the samples. */
 int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res);
