@@ -419,24 +419,39 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
         gout[2 * (gp->first + k) + 1] += W * (N1[k] * gr[1] + N2[k] * gr[3]);
       }
     /* Block (k, l) of B^T H B: coordinate a of point k enters y through
-     * y_a = p'_a (N1) and y_{2+a} = p''_a (N2) only, so each of its four
-     * entries is a combination of four entries of H. Symmetric: the upper
-     * blocks are computed and mirrored. */
-    for (int k = 0; k <= p; ++k)
+     * y_a = p'_a (N1) and y_{2+a} = p''_a (N2) only, so entry (a, c) is
+     * u_k^T H_ac u_l with u = (N1, N2) and H_ac the 2 x 2 part of H on
+     * rows (a, 2+a) and columns (c, 2+c). H_ac u_l first, once per l;
+     * symmetric: the upper blocks are computed and mirrored. */
+    double v[FZ_BSPLINE_MAX_DEGREE + 1][8];
+    for (int l = 0; l <= p; ++l)
+      for (int a = 0; a < 2; ++a)
+        for (int c = 0; c < 2; ++c) {
+          v[l][4 * a + 2 * c] = h[4 * a + c] * N1[l] + h[4 * a + 2 + c] * N2[l];
+          v[l][4 * a + 2 * c + 1] =
+              h[4 * (2 + a) + c] * N1[l] + h[4 * (2 + a) + 2 + c] * N2[l];
+        }
+    for (int k = 0; k <= p; ++k) {
+      const double u1 = N1[k], u2 = N2[k];
       for (int l = k; l <= p; ++l) {
-        const double a11 = N1[k] * N1[l], a12 = N1[k] * N2[l];
-        const double a21 = N2[k] * N1[l], a22 = N2[k] * N2[l];
+        const double *vl = v[l];
         double *Bkl = H0 + 2 * k * ld + 2 * l, *Blk = H0 + 2 * l * ld + 2 * k;
-        for (int a = 0; a < 2; ++a)
-          for (int c = 0; c < 2; ++c) {
-            const double v = a11 * h[4 * a + c] + a12 * h[4 * a + 2 + c] +
-                             a21 * h[4 * (2 + a) + c] +
-                             a22 * h[4 * (2 + a) + 2 + c];
-            Bkl[a * ld + c] += v;
-            if (l != k)
-              Blk[c * ld + a] += v;
-          }
+        const double b00 = u1 * vl[0] + u2 * vl[1];
+        const double b01 = u1 * vl[2] + u2 * vl[3];
+        const double b10 = u1 * vl[4] + u2 * vl[5];
+        const double b11 = u1 * vl[6] + u2 * vl[7];
+        Bkl[0] += b00;
+        Bkl[1] += b01;
+        Bkl[ld] += b10;
+        Bkl[ld + 1] += b11;
+        if (l != k) {
+          Blk[0] += b00;
+          Blk[1] += b10;
+          Blk[ld] += b01;
+          Blk[ld + 1] += b11;
+        }
       }
+    }
   }
 }
 

@@ -78,18 +78,25 @@ typedef struct walk {
   int nhist;
 } walk;
 
+/* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
+ * ignored, as fmax does), inline: libm's fmax is a call per entry. */
+static inline double amax(double acc, double v) {
+  return v > acc ? v : acc;
+}
+
 /* Scaled size of a Newton update: positions relative to the model size,
  * angles in rad, multipliers relative to the largest multiplier. */
 static double update_norm(const walk *w, const double *dx, const double *x) {
   const fz_model *m = w->m;
   double nq = 0.0, nl = 0.0, lmax = 0.0;
-  for (size_t i = 0; i < w->ndof; ++i) {
-    const double s = (i == m->body_off + 2) ? 1.0 : m->lscale;
-    nq = fmax(nq, fabs(dx[i]) / s);
-  }
+  const size_t rot = m->body_off + 2;
+  for (size_t i = 0; i < w->ndof; ++i)
+    if (i != rot)
+      nq = amax(nq, fabs(dx[i]));
+  nq = amax(nq / m->lscale, fabs(dx[rot]));
   for (size_t i = w->ndof; i < w->N; ++i) {
-    nl = fmax(nl, fabs(dx[i]));
-    lmax = fmax(lmax, fabs(x[i]));
+    nl = amax(nl, fabs(dx[i]));
+    lmax = amax(lmax, fabs(x[i]));
   }
   lmax = fmax(lmax, w->lam_floor);
   return fmax(nq, lmax > 0.0 ? nl / lmax : 0.0);
@@ -198,11 +205,11 @@ static double residual(walk *w, double theta) {
   double fmaxv = 0.0, gmax = 0.0, cmax = 0.0;
   fz_model_kkt(w->m, w->x, theta, w->F, NULL);
   for (size_t i = 0; i < w->ndof; ++i)
-    fmaxv = fmax(fmaxv, fabs(w->F[i]));
+    fmaxv = amax(fmaxv, fabs(w->F[i]));
   /* Elastic force scale: the multipliers' share of the balance. */
   for (size_t i = w->ndof; i < w->N; ++i) {
-    cmax = fmax(cmax, fabs(w->F[i]));
-    gmax = fmax(gmax, fabs(w->x[i]));
+    cmax = amax(cmax, fabs(w->F[i]));
+    gmax = amax(gmax, fabs(w->x[i]));
   }
   w->res_force = fmaxv;
   w->res_constraint = cmax;
@@ -239,12 +246,12 @@ static void residual_dir(walk *w, double theta, const double *v, double dth,
 static double rel_size(const walk *w, const double *v, const double *u) {
   double nq = 0.0, uq = 0.0, nl = 0.0, ul = 0.0;
   for (size_t i = 0; i < w->ndof; ++i) {
-    nq = fmax(nq, fabs(v[i]));
-    uq = fmax(uq, fabs(u[i]));
+    nq = amax(nq, fabs(v[i]));
+    uq = amax(uq, fabs(u[i]));
   }
   for (size_t i = w->ndof; i < w->N; ++i) {
-    nl = fmax(nl, fabs(v[i]));
-    ul = fmax(ul, fabs(u[i]));
+    nl = amax(nl, fabs(v[i]));
+    ul = amax(ul, fabs(u[i]));
   }
   return fmax(uq > 0.0 ? nq / uq : nq, ul > 0.0 ? nl / ul : nl);
 }

@@ -21,7 +21,7 @@ static inline double fz_strain_density(const double y[4], double J0, double EA,
   const double kap = c * s, dk = kap - kappa0;
   const double f = 0.5 * (EA * eps * eps + EI * dk * dk);
   double ge[2], gc[4], gs[2], gk[4];
-  int i, j;
+  int i;
 
   if (!g)
     return f;
@@ -41,30 +41,35 @@ static inline double fz_strain_density(const double y[4], double J0, double EA,
     return f;
 
   {
-    /* Second derivatives of eps (d-d block), c (d-e block) and s (d-d). */
-    const double da[2] = {dx, dy};
-    const double ie = 1.0 / (a * J0);
-    for (i = 0; i < 4; ++i)
-      for (j = 0; j < 4; ++j) {
-        double hk =
-            gc[i] * (j < 2 ? gs[j] : 0.0) + (i < 2 ? gs[i] : 0.0) * gc[j];
-        double he = 0.0;
-        if (i < 2 && j < 2) {
-          double hs =
-              (-2.0 * (i == j) / a2 + 8.0 * da[i] * da[j] / (a2 * a2)) * s;
-          hk += c * hs;
-          he = ((i == j) - da[i] * da[j] / a2) * ie;
-          H[4 * i + j] = EA * (ge[i] * ge[j] + eps * he);
-        } else {
-          H[4 * i + j] = 0.0;
-        }
-        /* Hc: d/dx_d d/de_y = 1, d/dy_d d/de_x = -1. */
-        if ((i == 0 && j == 3) || (i == 3 && j == 0))
-          hk += s;
-        if ((i == 1 && j == 2) || (i == 2 && j == 1))
-          hk -= s;
-        H[4 * i + j] += EI * (gk[i] * gk[j] + dk * hk);
-      }
+    /* The ten distinct entries, written out: eps depends on p' only (its
+     * Hessian he = (I - d d^T / a^2) / (a J0) on the d-d block), and the
+     * curvature's Hessian hk = gc gs^T + gs gc^T + c Hs + s Hc has no e-e
+     * block (Hs = (-2 I / a^2 + 8 d d^T / a^4) s on d-d; Hc the constant
+     * Hessian of the cross product, +1 at (dx, ey), -1 at (dy, ex)). */
+    const double q = 1.0 / a2, ie = 1.0 / (a * J0), cs = c * s;
+    const double EIdk = EI * dk, EAeps = EA * eps * ie;
+    const double hs = -2.0 * q * cs;
+    H[0] = EA * ge[0] * ge[0] + EAeps * (1.0 - dx * dx * q) +
+           EI * gk[0] * gk[0] +
+           EIdk * (2.0 * gc[0] * gs[0] + hs + 8.0 * cs * dx * dx * q * q);
+    H[1] = EA * ge[0] * ge[1] - EAeps * dx * dy * q + EI * gk[0] * gk[1] +
+           EIdk * (gc[0] * gs[1] + gs[0] * gc[1] + 8.0 * cs * dx * dy * q * q);
+    H[5] = EA * ge[1] * ge[1] + EAeps * (1.0 - dy * dy * q) +
+           EI * gk[1] * gk[1] +
+           EIdk * (2.0 * gc[1] * gs[1] + hs + 8.0 * cs * dy * dy * q * q);
+    H[2] = EI * gk[0] * gk[2] + EIdk * gs[0] * gc[2];
+    H[3] = EI * gk[0] * gk[3] + EIdk * (gs[0] * gc[3] + s);
+    H[6] = EI * gk[1] * gk[2] + EIdk * (gs[1] * gc[2] - s);
+    H[7] = EI * gk[1] * gk[3] + EIdk * gs[1] * gc[3];
+    H[10] = EI * gk[2] * gk[2];
+    H[11] = EI * gk[2] * gk[3];
+    H[15] = EI * gk[3] * gk[3];
+    H[4] = H[1];
+    H[8] = H[2];
+    H[9] = H[6];
+    H[12] = H[3];
+    H[13] = H[7];
+    H[14] = H[11];
   }
   return f;
 }
