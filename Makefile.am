@@ -17,8 +17,14 @@ dist_check_SCRIPTS =
 noinst_HEADERS =
 
 # ---------------------------------------------------------------- engine ---
+# The engine is built once, as a convenience library: the installed shared
+# libflexzoo is made of it, and the flexzoo program links it in directly,
+# so that ./flexzoo in the build tree is the program itself rather than
+# libtool's wrapper script (which costs 7 ms a run, more than the paper's
+# five hinges take to solve).
+noinst_LTLIBRARIES = libflexzoo_core.la
 lib_LTLIBRARIES = libflexzoo.la
-libflexzoo_la_SOURCES = \
+libflexzoo_core_la_SOURCES = \
 	engine/version.c \
 	engine/scenario.c \
 	engine/registry.c \
@@ -36,7 +42,9 @@ libflexzoo_la_SOURCES = \
 	engine/plot.c \
 	engine/cputime.c engine/cputime.h \
 	engine/error_util.c engine/error_util.h
-libflexzoo_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
+libflexzoo_core_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
+libflexzoo_la_SOURCES =
+libflexzoo_la_LIBADD = libflexzoo_core.la
 libflexzoo_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(FZ_LT_VERSION) \
 	-export-symbols-regex '^fz_'
 
@@ -56,7 +64,7 @@ pkgconfig_DATA = flexzoo.pc
 
 bin_PROGRAMS = flexzoo
 flexzoo_SOURCES = engine/cli.c
-flexzoo_LDADD = libflexzoo.la $(GSL_LIBS) $(YAML_LIBS)
+flexzoo_LDADD = libflexzoo_core.la $(GSL_LIBS) $(YAML_LIBS)
 
 dist_man_MANS = flexzoo.1
 
@@ -184,7 +192,7 @@ clean-local:
 
 # ------------------------------------------------------------ hardening ---
 # The structural model check before the first solve (issue 7).
-libflexzoo_la_SOURCES += engine/model_check.c
+libflexzoo_core_la_SOURCES += engine/model_check.c
 
 # Misbehaving plugins (tests/plugin/hostile, built by make check, never
 # installed) and the test that drives them.

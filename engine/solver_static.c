@@ -63,6 +63,7 @@ typedef struct walk {
   double *xpred;                    /* predicted point of the step */
   fz_kkt *kkt;
   double pivot_ratio; /* of the last failed factorisation */
+  double tmark;       /* wall clock at the end of the last factorisation */
   double last_ratio;  /* pivot ratio of the last factorisation */
   double factor_dist; /* scaled distance of x from the factorised point */
   double last_update; /* scaled norm of the last Newton update */
@@ -124,15 +125,16 @@ static void history_push(walk *w, double theta) {
 
 /* Assemble K (and F) at x and factor it. */
 static int factor_at(walk *w, double theta, double *F) {
-  double t0 = fz_walltime(), ratio;
+  double t0 = fz_walltime(), t1, ratio;
   int sing;
   fz_model_kkt(w->m, w->x, theta, F, fz_kkt_matrix(w->kkt));
-  w->st->time_assembly += fz_walltime() - t0;
-  t0 = fz_walltime();
+  t1 = fz_walltime();
   sing = fz_kkt_factor(w->kkt, &ratio);
+  w->tmark = fz_walltime();
+  w->st->time_assembly += t1 - t0;
+  w->st->time_linear += w->tmark - t1;
   w->last_ratio = ratio;
   w->factor_dist = 0.0;
-  w->st->time_linear += fz_walltime() - t0;
   w->st->factorizations++;
   if (sing)
     w->pivot_ratio = ratio;
@@ -151,17 +153,19 @@ static int newton(walk *w, double theta, int *iters) {
     double nrm, t0;
     *iters = it;
     w->st->iterations++;
+    /* Stage times from one clock reading per stage boundary. */
     if (refresh) {
       if (factor_at(w, theta, w->F))
         return NEWTON_SINGULAR;
+      t0 = w->tmark;
     } else {
-      t0 = fz_walltime();
+      const double ta = fz_walltime();
       fz_model_kkt(w->m, w->x, theta, w->F, NULL);
-      w->st->time_assembly += fz_walltime() - t0;
+      t0 = fz_walltime();
+      w->st->time_assembly += t0 - ta;
     }
     if (!all_finite(w->F, w->N))
       return NEWTON_NAN;
-    t0 = fz_walltime();
     for (size_t i = 0; i < w->N; ++i)
       w->dx[i] = -w->F[i];
     fz_kkt_solve(w->kkt, w->dx);
