@@ -10,6 +10,8 @@
 
 #include <flexzoo/run.h>
 
+#include "numfmt.h"
+
 FILE *fz_output_open(const char *path) {
   /* unlink, not remove: a directory in the way must stay and fail. */
   if (unlink(path) != 0 && errno != ENOENT)
@@ -70,16 +72,21 @@ int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res) {
     }
   fputc('\n', f);
   for (i = 0; i < res->nsamples; ++i) {
-    first = 1;
+    /* A row is formatted into a buffer and written at once; the numbers
+     * by fz_format_g15, %.15g exactly but ten times faster than printf
+     * (formatting was a tenth of a whole paper-settings run). */
+    char row[NCOLS * 32 + 1], *p = row;
     for (k = 0; k < NCOLS; ++k)
       if (wanted(&columns[k], q)) {
         const double v = value(&res->samples[i], &columns[k]);
         if (!isfinite(v))
           return -1; /* never write a number that was not computed */
-        fprintf(f, first ? "%.15g" : ",%.15g", v);
-        first = 0;
+        if (p != row)
+          *p++ = ',';
+        p += fz_format_g15(v, p);
       }
-    fputc('\n', f);
+    *p++ = '\n';
+    fwrite(row, 1, (size_t)(p - row), f);
   }
   return ferror(f) ? -1 : 0;
 }
@@ -99,8 +106,9 @@ static void json_string(FILE *f, const char *s) {
 }
 
 static void json_num(FILE *f, double v) {
+  char buf[32];
   if (isfinite(v))
-    fprintf(f, "%.15g", v);
+    fwrite(buf, 1, fz_format_g15(v, buf), f);
   else
     fputs("null", f);
 }
