@@ -311,6 +311,7 @@ tests_bench_bench_SOURCES = tests/bench/bench.c tests/exact.c tests/exact.h
 tests_bench_bench_LDADD = $(TEST_LDADD)
 CLEANFILES += tests/bench/bench$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
+	tests/bench/process-time.sh \
 	tests/bench/README.md tests/bench/RESULTS.md
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
@@ -319,3 +320,12 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/run-bench.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
+# Whole-process cost of `flexzoo run` on the paper's five hinges (paper and
+# converged settings), about 20 s; also part of `make bench`.
+bench-process: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	BENCH='$(abs_top_builddir)/tests/bench/bench$(EXEEXT)' \
+	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \
+	  $(SHELL) $(srcdir)/tests/bench/process-time.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-process

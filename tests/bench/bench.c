@@ -9,6 +9,9 @@
  *       errors of a peer's samples (rows "theta_rad torque_Nmm zx_mm zy_mm")
  *       against DIR/ref-HINGE.csv; prints "err_T err_k err_icr err_infl
  *       theta_max_deg"
+ *   bench process N CMD [ARGS...]
+ *       whole-process cost of CMD: wall and CPU time of N runs (after two
+ *       warm-up runs), prints "wall_median_ms wall_min_ms cpu_median_ms"
  *   bench time FILE CMD [ARGS...]
  *       runs CMD (its output untouched) and writes the CPU time it used
  *       (user + system, s) into FILE
@@ -767,6 +770,68 @@ static int cmd_time(int argc, char **argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
+/* Whole-process cost: CMD run N times (after two warm-up runs, output
+ * discarded), each timed from fork to exit (wall, CLOCK_MONOTONIC) and by
+ * its own rusage (CPU, user + system). Prints "wall_median_ms wall_min_ms
+ * cpu_median_ms". */
+static double wall_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int run_once(char **argv, double *wall, double *cpu) {
+  struct rusage ru;
+  int status;
+  const double t0 = wall_now();
+  const pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout) ||
+        !freopen("/dev/null", "w", stderr))
+      _exit(127);
+    execvp(argv[0], argv);
+    _exit(127);
+  }
+  if (wait4(pid, &status, 0, &ru) < 0)
+    return -1;
+  *wall = wall_now() - t0;
+  *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+         (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+static int cmd_process(int argc, char **argv) {
+  const int n = argc >= 2 ? atoi(argv[0]) : 0;
+  double *wall, *cpu, w, c;
+  if (n < 1 || n > 100000) {
+    fprintf(stderr, "usage: bench process N CMD [ARGS...]\n");
+    return 2;
+  }
+  wall = malloc((size_t)n * sizeof *wall);
+  cpu = malloc((size_t)n * sizeof *cpu);
+  if (!wall || !cpu)
+    return 1;
+  for (int i = -2; i < n; ++i) {
+    if (run_once(argv + 1, &w, &c) < 0) {
+      fprintf(stderr, "bench: %s failed\n", argv[1]);
+      return 1;
+    }
+    if (i >= 0) {
+      wall[i] = w;
+      cpu[i] = c;
+    }
+  }
+  qsort(wall, (size_t)n, sizeof *wall, cmp_double);
+  qsort(cpu, (size_t)n, sizeof *cpu, cmp_double);
+  printf("%.2f %.2f %.2f\n", 1e3 * wall[n / 2], 1e3 * wall[0],
+         1e3 * cpu[n / 2]);
+  free(wall);
+  free(cpu);
+  return 0;
+}
+
 /* -------------------------------------------------------------- report --- */
 
 typedef struct row {
@@ -1300,6 +1365,8 @@ int main(int argc, char **argv) {
     return cmd_sweep(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "peer"))
     return cmd_peer(argc - 2, argv + 2);
+  if (argc >= 2 && !strcmp(argv[1], "process"))
+    return cmd_process(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "time"))
     return cmd_time(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "report"))
@@ -1308,6 +1375,7 @@ int main(int argc, char **argv) {
     return cmd_dynamic(argc - 2, argv + 2);
   fprintf(stderr, "usage: bench sweep DIR [--quick] [--hinge NAME]\n"
                   "       bench peer HINGE DIR SAMPLES\n"
+                  "       bench process N CMD [ARGS...]\n"
                   "       bench time FILE CMD [ARGS...]\n"
                   "       bench report DIR [MACHINE_FILE]\n"
                   "       bench dynamic DIR\n");

@@ -96,4 +96,8 @@ EOY
     done | sort -g | awk '{ v[NR] = $1 } END { printf "- both cases together: %.1f ms\n", 1000 * v[3] }'
   } >>"$out/bench.md"
 fi
+if [ -n "$flexzoo" ] && [ -x "$flexzoo" ]; then
+  echo "whole-process cost of flexzoo run (process-time.sh)..." >&2
+  BENCH=$bench FLEXZOO=$flexzoo sh "$here/process-time.sh" "$out" >/dev/null
+fi
 cat "$out/bench.md"
