@@ -17,6 +17,7 @@ struct fz_kkt {
   size_t nnz;
   size_t *src, *dst; /* pattern: dense index -> band index */
   size_t *srow;      /* pattern: new row of each entry */
+  size_t *rowptr, *col; /* pattern by original rows (CSR), for apply */
   double *band;      /* N x W: row i holds columns i - b .. i + 2b */
   double *scale;     /* symmetric equilibration D, by new index */
   size_t *perm;      /* perm[new] = old */
@@ -109,12 +110,15 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   k->src = malloc((nnz + N) * sizeof *k->src);
   k->dst = malloc((nnz + N) * sizeof *k->dst);
   k->srow = malloc((nnz + N) * sizeof *k->srow);
+  k->col = malloc((nnz + N) * sizeof *k->col);
+  k->rowptr = malloc((N + 1) * sizeof *k->rowptr);
   k->dense = calloc(N * N, sizeof *k->dense);
   k->scale = malloc(N * sizeof *k->scale);
   k->piv = malloc(N * sizeof *k->piv);
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
   if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->srow ||
+      !k->col || !k->rowptr ||
       !k->dense ||
       !k->scale || !k->piv || !k->rpiv || !k->work) {
     free(ptr);
@@ -150,16 +154,20 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   /* The map from the dense buffer to the band: the pattern plus the
    * diagonal (always kept, so a zero diagonal is still a stored entry). */
   nnz = 0;
-  for (size_t i = 0; i < N; ++i)
+  for (size_t i = 0; i < N; ++i) {
+    k->rowptr[i] = nnz;
     for (size_t j = 0; j < N; ++j)
       if (i == j || pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0) {
         k->src[nnz] = i * N + j;
+        k->col[nnz] = j;
         k->dst[nnz] = BAND(k, inv[i], inv[j]);
         k->srow[nnz] = inv[i];
         ++nnz;
         if (inv[j] > k->last0[inv[i]])
           k->last0[inv[i]] = inv[j];
       }
+  }
+  k->rowptr[N] = nnz;
   k->nnz = nnz;
   free(ptr);
   free(adj);
@@ -178,6 +186,8 @@ void fz_kkt_free(fz_kkt *k) {
   free(k->src);
   free(k->dst);
   free(k->srow);
+  free(k->col);
+  free(k->rowptr);
   free(k->band);
   free(k->last0);
   free(k->last);
@@ -319,4 +329,20 @@ void fz_kkt_solve(fz_kkt *k, double *x) {
   lu_solve(k, y);
   for (size_t i = 0; i < N; ++i)
     x[k->perm[i]] = y[i] * k->scale[i];
+}
+
+void fz_kkt_apply(const fz_kkt *k, const double *x, double *y) {
+  const size_t N = k->N;
+  for (size_t i = 0; i < N; ++i) {
+    const double *row = k->dense + i * N;
+    double s = 0.0;
+    for (size_t e = k->rowptr[i]; e < k->rowptr[i + 1]; ++e)
+      s += row[k->col[e]] * x[k->col[e]];
+    y[i] = s;
+  }
+}
+
+void fz_kkt_clear(fz_kkt *k) {
+  for (size_t e = 0; e < k->nnz; ++e)
+    k->dense[k->src[e]] = 0.0;
 }

@@ -30,4 +30,12 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio);
 /* Solve K x = b in place (b becomes x). */
 void fz_kkt_solve(fz_kkt *k, double *b);
 
+/* y = A x with the matrix A assembled in the dense buffer (not the factored
+ * one), which is left as it is: the residual of iterative refinement
+ * against a matrix that is not factored. */
+void fz_kkt_apply(const fz_kkt *k, const double *x, double *y);
+
+/* Zero the dense buffer after an assembly that is not factored. */
+void fz_kkt_clear(fz_kkt *k);
+
 #endif

@@ -295,29 +295,90 @@ static void tangent(walk *w) {
   fz_kkt_solve(w->kkt, w->tan);
 }
 
-static void curvature(walk *w, double theta);
+
+/* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
+static void drive_rhs(const walk *w, double *b) {
+  memset(b, 0, w->N * sizeof *b);
+  b[w->ndof + w->drive_row] = -1.0;
+}
+
+/* Iterative refinement of K(x) v = b, K(x) assembled (not factored) in the
+ * KKT workspace and the LU taken at a point within REUSE_DIST of x: each
+ * sweep shrinks the error by about the relative change of the matrix
+ * (measured up to ~1e4 times the distance: the axial stiffness), so one or
+ * two sweeps reach round-off. < 0 when they do not. Used for
+ * well-conditioned matrices only: for the others (pivot ratio below
+ * REFINE_RATIO) the round-off of b - K v in double is above the LU's error
+ * (measured: 1e-6 against 3e-7, notch hinges at converged settings) and the
+ * refinement against the nonlinear residual that follows corrects both. */
+#define REUSE_DIST 1e-9
+#define EXACT_SWEEPS 3
+#define EXACT_TOL 1e-13
+static int refine_exact(walk *w, double *v, const double *b) {
+  double prev = HUGE_VAL;
+  for (int sweep = 0; sweep < EXACT_SWEEPS; ++sweep) {
+    double d, rho;
+    fz_kkt_apply(w->kkt, v, w->dx);
+    for (size_t i = 0; i < w->N; ++i)
+      w->dx[i] = b[i] - w->dx[i];
+    fz_kkt_solve(w->kkt, w->dx);
+    for (size_t i = 0; i < w->N; ++i)
+      v[i] += w->dx[i];
+    /* Done when the error left, estimated from the contraction as in
+     * Newton, is below EXACT_TOL: typically after the second sweep, whose
+     * correction is already at the round-off floor (measured 1e-13 to
+     * 1e-11 after 1e-7 to 1e-6 in the first). */
+    d = rel_size(w, w->dx, v);
+    rho = d / prev;
+    if (d <= EXACT_TOL || (rho < 1.0 && d * rho / (1.0 - rho) <= EXACT_TOL))
+      return 0;
+    prev = d;
+  }
+  return -1;
+}
+
+static int curvature(walk *w, double theta, int *exact);
 
 /* Path derivatives for the output, of the order asked for: the tangent
- * refined at x itself (first order), and x'' (second order). */
+ * at x itself (first order), and x'' (second order). Newton accepted x
+ * some updates after its last matrix; unless they were at round-off, the
+ * derivatives need the matrix at x: refined against it when the LU is
+ * that close (an assembly instead of an assembly and a factorisation),
+ * otherwise factored. (This does not touch the path: the next step
+ * factors afresh.) */
 static int derivatives(walk *w, double theta, int order) {
   double t0 = fz_walltime();
-  /* Newton accepted x some updates after its last matrix; unless they were
-   * at round-off, the derivatives need the matrix at x itself. (This
-   * does not touch the path: the next step factors afresh.) */
-  if (w->factor_dist > STALE_UPDATE) {
-    if (factor_at(w, theta, NULL))
-      return -1;
-    memset(w->dtan, 0, w->N * sizeof *w->dtan);
-    w->dtan[w->ndof + w->drive_row] = -1.0;
-    fz_kkt_solve(w->kkt, w->dtan);
-  } else {
-    memset(w->dtan, 0, w->N * sizeof *w->dtan);
-    w->dtan[w->ndof + w->drive_row] = -1.0;
-    fz_kkt_solve(w->kkt, w->dtan);
+  int exact = 0; /* K(x) sits assembled in the workspace, not factored */
+  if (w->factor_dist > STALE_UPDATE && w->factor_dist <= REUSE_DIST &&
+      w->last_ratio <= REFINE_RATIO) {
+    /* refine() below, against the residual, takes care of it */
+  } else if (w->factor_dist > STALE_UPDATE &&
+             w->factor_dist <= REUSE_DIST) {
+    const double ta = fz_walltime();
+    fz_model_kkt(w->m, w->x, theta, NULL, fz_kkt_matrix(w->kkt));
+    w->st->time_assembly += fz_walltime() - ta;
+    exact = 1;
+  } else if (w->factor_dist > STALE_UPDATE && factor_at(w, theta, NULL)) {
+    return -1;
+  }
+  drive_rhs(w, w->dtan);
+  fz_kkt_solve(w->kkt, w->dtan);
+  if (exact) {
+    drive_rhs(w, w->Fp);
+    if (refine_exact(w, w->dtan, w->Fp) < 0) {
+      fz_kkt_clear(w->kkt);
+      exact = 0;
+      if (factor_at(w, theta, NULL))
+        return -1;
+      drive_rhs(w, w->dtan);
+      fz_kkt_solve(w->kkt, w->dtan);
+    }
   }
   refine(w, theta, w->dtan, NULL, 1.0);
-  if (order >= 2)
-    curvature(w, theta);
+  if (order >= 2 && curvature(w, theta, &exact) < 0)
+    return -1;
+  if (exact)
+    fz_kkt_clear(w->kkt);
   w->st->time_derivs += fz_walltime() - t0;
   return 0;
 }
@@ -326,12 +387,13 @@ static int derivatives(walk *w, double theta, int order) {
  * once more gives K x'' = -D2F[(x', 1), (x', 1)], the second directional
  * derivative of the residual along the path, here by second differences
  * extrapolated to zero step (Richardson). */
-static void curvature(walk *w, double theta) {
+static int curvature(walk *w, double theta, int *exact) {
   /* Sixth-order central second difference:
    * f'' = [2(f3 + f-3) - 27(f2 + f-2) + 270(f1 + f-1) - 490 f0] / (180 h^2). */
   static const double c[4] = {-490.0, 270.0, -27.0, 2.0};
   const double h = DIFF2_STEP;
-  fz_model_kkt(w->m, w->x, theta, w->F, NULL);
+  /* w->F is the residual at x: emit() evaluated it before the derivatives,
+   * and nothing since has written it. */
   for (size_t i = 0; i < w->N; ++i)
     w->rhs[i] = c[0] * w->F[i];
   for (int k = 1; k <= 3; ++k) {
@@ -345,7 +407,16 @@ static void curvature(walk *w, double theta) {
     w->acc[i] = w->rhs[i];
   }
   fz_kkt_solve(w->kkt, w->acc);
+  if (*exact && refine_exact(w, w->acc, w->rhs) < 0) {
+    fz_kkt_clear(w->kkt);
+    *exact = 0;
+    if (factor_at(w, theta, NULL))
+      return -1;
+    memcpy(w->acc, w->rhs, w->N * sizeof *w->acc);
+    fz_kkt_solve(w->kkt, w->acc);
+  }
   refine(w, theta, w->acc, w->rhs, 0.0);
+  return 0;
 }
 
 static const char *cause(int status) {

@@ -13,11 +13,14 @@
 static inline double fz_strain_density(const double y[4], double J0, double EA,
                                        double EI, double kappa0, double g[4],
                                        double H[16]) {
+  /* Two divisions and a square root; the rest are products (this is the
+   * innermost loop of every residual and Hessian). */
   const double dx = y[0], dy = y[1], ex = y[2], ey = y[3];
   const double a2 = dx * dx + dy * dy, a = sqrt(a2);
-  const double eps = a / J0 - 1.0;
+  const double q = 1.0 / a2, iJ = 1.0 / J0, ie = a * q * iJ; /* 1/(a J0) */
+  const double eps = a * iJ - 1.0;
   const double c = dx * ey - dy * ex;
-  const double s = 1.0 / (J0 * a2);
+  const double s = iJ * q; /* 1 / (J0 a^2) */
   const double kap = c * s, dk = kap - kappa0;
   const double f = 0.5 * (EA * eps * eps + EI * dk * dk);
   double ge[2], gc[4], gs[2], gk[4];
@@ -25,14 +28,14 @@ static inline double fz_strain_density(const double y[4], double J0, double EA,
 
   if (!g)
     return f;
-  ge[0] = dx / (a * J0);
-  ge[1] = dy / (a * J0);
+  ge[0] = dx * ie;
+  ge[1] = dy * ie;
   gc[0] = ey;
   gc[1] = -ex;
   gc[2] = -dy;
   gc[3] = dx;
-  gs[0] = -2.0 * dx * s / a2;
-  gs[1] = -2.0 * dy * s / a2;
+  gs[0] = -2.0 * dx * s * q;
+  gs[1] = -2.0 * dy * s * q;
   for (i = 0; i < 4; ++i)
     gk[i] = s * gc[i] + (i < 2 ? c * gs[i] : 0.0);
   for (i = 0; i < 4; ++i)
@@ -46,7 +49,7 @@ static inline double fz_strain_density(const double y[4], double J0, double EA,
      * curvature's Hessian hk = gc gs^T + gs gc^T + c Hs + s Hc has no e-e
      * block (Hs = (-2 I / a^2 + 8 d d^T / a^4) s on d-d; Hc the constant
      * Hessian of the cross product, +1 at (dx, ey), -1 at (dy, ex)). */
-    const double q = 1.0 / a2, ie = 1.0 / (a * J0), cs = c * s;
+    const double cs = c * s;
     const double EIdk = EI * dk, EAeps = EA * eps * ie;
     const double hs = -2.0 * q * cs;
     H[0] = EA * ge[0] * ge[0] + EAeps * (1.0 - dx * dx * q) +
