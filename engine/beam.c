@@ -359,18 +359,56 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   return 0;
 }
 
-/* Strain-space variables y = (p', p'') at Gauss point g. */
-static void strain_vars(const fz_beam *bm, int g, const double *P,
-                        double y[4]) {
+/* Strain-space variables y = (p', p'') at Gauss point g (sums in
+ * registers: this is the start of every residual and Hessian). */
+static inline void strain_vars(const fz_beam *bm, int g, const double *P,
+                               double y[4]) {
   const int p = bm->p, f = bm->gp[g].first;
   const double *N1 = bm->gN + (size_t)g * 2 * (p + 1), *N2 = N1 + p + 1;
-  y[0] = y[1] = y[2] = y[3] = 0.0;
+  const double *Q = P + 2 * f;
+  double y0 = 0.0, y1 = 0.0, y2 = 0.0, y3 = 0.0;
   for (int j = 0; j <= p; ++j) {
-    const double x = P[2 * (f + j)], yy = P[2 * (f + j) + 1];
-    y[0] += N1[j] * x;
-    y[1] += N1[j] * yy;
-    y[2] += N2[j] * x;
-    y[3] += N2[j] * yy;
+    y0 += N1[j] * Q[2 * j];
+    y1 += N1[j] * Q[2 * j + 1];
+    y2 += N2[j] * Q[2 * j];
+    y3 += N2[j] * Q[2 * j + 1];
+  }
+  y[0] = y0;
+  y[1] = y1;
+  y[2] = y2;
+  y[3] = y3;
+}
+
+/* Gauss points are taken a span at a time (at most SPAN_CHUNK together):
+ * the points of a span touch the same control points, so their
+ * contributions are summed in registers and added to the gradient and the
+ * Hessian once per span, not once per point (the read-modify-write chains
+ * through memory were the cost). */
+#define SPAN_CHUNK 8
+
+/* The points g0 .. g1-1 of one span: g1. */
+static int span_end(const fz_beam *bm, int g0) {
+  int g1 = g0 + 1;
+  while (g1 < bm->ngauss && g1 - g0 < SPAN_CHUNK &&
+         bm->gp[g1].first == bm->gp[g0].first)
+    ++g1;
+  return g1;
+}
+
+/* Add sum_t B_t^T G_t (G_t = W gr at point t of the span) to gout. */
+static void gradient_flush(const fz_beam *bm, int g0, int n,
+                           const double (*G)[4], double *gout) {
+  const int p = bm->p;
+  double *out = gout + 2 * bm->gp[g0].first;
+  for (int j = 0; j <= p; ++j) {
+    double sx = 0.0, sy = 0.0;
+    for (int t = 0; t < n; ++t) {
+      const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1);
+      sx += N1[j] * G[t][0] + N1[p + 1 + j] * G[t][2];
+      sy += N1[j] * G[t][1] + N1[p + 1 + j] * G[t][3];
+    }
+    out[2 * j] += sx;
+    out[2 * j + 1] += sy;
   }
 }
 
@@ -386,60 +424,68 @@ double fz_beam_energy(const fz_beam *bm, const double *P) {
 }
 
 void fz_beam_gradient_add(const fz_beam *bm, const double *P, double *gout) {
-  const int p = bm->p;
-  for (int g = 0; g < bm->ngauss; ++g) {
-    double y[4], gr[4];
-    const fz_gauss_point *gp = &bm->gp[g];
-    const double *N1 = bm->gN + (size_t)g * 2 * (p + 1), *N2 = N1 + p + 1;
-    strain_vars(bm, g, P, y);
-    fz_strain_density(y, gp->J0, gp->EA, gp->EI, 0.0, gr, NULL);
-    for (int j = 0; j <= p; ++j) {
-      gout[2 * (gp->first + j)] += gp->W * (N1[j] * gr[0] + N2[j] * gr[2]);
-      gout[2 * (gp->first + j) + 1] += gp->W * (N1[j] * gr[1] + N2[j] * gr[3]);
+  for (int g0 = 0; g0 < bm->ngauss;) {
+    const int g1 = span_end(bm, g0);
+    double G[SPAN_CHUNK][4];
+    for (int g = g0; g < g1; ++g) {
+      const fz_gauss_point *gp = &bm->gp[g];
+      double y[4], gr[4];
+      strain_vars(bm, g, P, y);
+      fz_strain_density(y, gp->J0, gp->EA, gp->EI, 0.0, gr, NULL);
+      for (int r = 0; r < 4; ++r)
+        G[g - g0][r] = gp->W * gr[r];
     }
+    gradient_flush(bm, g0, g1 - g0, (const double(*)[4])G, gout);
+    g0 = g1;
   }
 }
 
 void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
                          size_t ld, size_t off, double *gout) {
   const int p = bm->p;
-  for (int g = 0; g < bm->ngauss; ++g) {
-    double y[4], gr[4], h[16];
-    const fz_gauss_point *gp = &bm->gp[g];
-    const double *N1 = bm->gN + (size_t)g * 2 * (p + 1), *N2 = N1 + p + 1;
-    const double W = gp->W;
-    double *H0 = H + (off + 2 * gp->first) * (ld + 1);
-    strain_vars(bm, g, P, y);
-    fz_strain_density(y, gp->J0, gp->EA, gp->EI, 0.0, gr, h);
-    for (int r = 0; r < 16; ++r)
-      h[r] *= W;
-    if (gout)
-      for (int k = 0; k <= p; ++k) {
-        gout[2 * (gp->first + k)] += W * (N1[k] * gr[0] + N2[k] * gr[2]);
-        gout[2 * (gp->first + k) + 1] += W * (N1[k] * gr[1] + N2[k] * gr[3]);
-      }
+  for (int g0 = 0; g0 < bm->ngauss;) {
+    const int g1 = span_end(bm, g0), n = g1 - g0;
     /* Block (k, l) of B^T H B: coordinate a of point k enters y through
      * y_a = p'_a (N1) and y_{2+a} = p''_a (N2) only, so entry (a, c) is
      * u_k^T H_ac u_l with u = (N1, N2) and H_ac the 2 x 2 part of H on
-     * rows (a, 2+a) and columns (c, 2+c). H_ac u_l first, once per l;
-     * symmetric: the upper blocks are computed and mirrored. */
-    double v[FZ_BSPLINE_MAX_DEGREE + 1][8];
-    for (int l = 0; l <= p; ++l)
-      for (int a = 0; a < 2; ++a)
-        for (int c = 0; c < 2; ++c) {
-          v[l][4 * a + 2 * c] = h[4 * a + c] * N1[l] + h[4 * a + 2 + c] * N2[l];
-          v[l][4 * a + 2 * c + 1] =
-              h[4 * (2 + a) + c] * N1[l] + h[4 * (2 + a) + 2 + c] * N2[l];
-        }
-    for (int k = 0; k <= p; ++k) {
-      const double u1 = N1[k], u2 = N2[k];
+     * rows (a, 2+a) and columns (c, 2+c). H_ac u_l first, once per l and
+     * point; symmetric: the upper blocks are computed and mirrored. */
+    double G[SPAN_CHUNK][4], v[SPAN_CHUNK][FZ_BSPLINE_MAX_DEGREE + 1][8];
+    double *H0 = H + (off + 2 * bm->gp[g0].first) * (ld + 1);
+    for (int t = 0; t < n; ++t) {
+      const fz_gauss_point *gp = &bm->gp[g0 + t];
+      const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1),
+                   *N2 = N1 + p + 1;
+      double y[4], gr[4], h[16];
+      strain_vars(bm, g0 + t, P, y);
+      fz_strain_density(y, gp->J0, gp->EA, gp->EI, 0.0, gr, h);
+      for (int r = 0; r < 16; ++r)
+        h[r] *= gp->W;
+      for (int r = 0; r < 4; ++r)
+        G[t][r] = gp->W * gr[r];
+      for (int l = 0; l <= p; ++l)
+        for (int a = 0; a < 2; ++a)
+          for (int c = 0; c < 2; ++c) {
+            v[t][l][4 * a + 2 * c] =
+                h[4 * a + c] * N1[l] + h[4 * a + 2 + c] * N2[l];
+            v[t][l][4 * a + 2 * c + 1] =
+                h[4 * (2 + a) + c] * N1[l] + h[4 * (2 + a) + 2 + c] * N2[l];
+          }
+    }
+    if (gout)
+      gradient_flush(bm, g0, n, (const double(*)[4])G, gout);
+    for (int k = 0; k <= p; ++k)
       for (int l = k; l <= p; ++l) {
-        const double *vl = v[l];
+        double b00 = 0.0, b01 = 0.0, b10 = 0.0, b11 = 0.0;
         double *Bkl = H0 + 2 * k * ld + 2 * l, *Blk = H0 + 2 * l * ld + 2 * k;
-        const double b00 = u1 * vl[0] + u2 * vl[1];
-        const double b01 = u1 * vl[2] + u2 * vl[3];
-        const double b10 = u1 * vl[4] + u2 * vl[5];
-        const double b11 = u1 * vl[6] + u2 * vl[7];
+        for (int t = 0; t < n; ++t) {
+          const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1);
+          const double u1 = N1[k], u2 = N1[p + 1 + k], *vl = v[t][l];
+          b00 += u1 * vl[0] + u2 * vl[1];
+          b01 += u1 * vl[2] + u2 * vl[3];
+          b10 += u1 * vl[4] + u2 * vl[5];
+          b11 += u1 * vl[6] + u2 * vl[7];
+        }
         Bkl[0] += b00;
         Bkl[1] += b01;
         Bkl[ld] += b10;
@@ -451,7 +497,7 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
           Blk[ld + 1] += b11;
         }
       }
-    }
+    g0 = g1;
   }
 }
 
