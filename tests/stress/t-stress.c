@@ -224,6 +224,16 @@ int main(void) {
          "negative rotation to -90 deg: T = %.9g N mm, errors %.2e %.2e",
          a.T_last, a.eT, a.ez);
 
+  /* A drive that starts away from the reference and runs backwards: the
+   * solver walks 0 -> 60 deg first, then the predictor's history, taken
+   * on the way out, must serve the way back (60 -> 10 deg every 1 deg,
+   * uneven last step of 0.5 deg). */
+  rc = leaf_run(100.0, 2.0, 100.0, 20000.0, 1.0, &conv, 60.0, 9.5, 1.0, 5.0,
+                &a, &err);
+  tap_ok(rc == 0 && a.n == 52 && a.eT <= 1e-8 && a.ez <= 1e-8,
+         "drive 60 -> 9.5 deg every 1 deg: %d rows, errors %.2e %.2e (%s)",
+         a.n, a.eT, a.ez, rc ? err.msg : "ok");
+
   /* Discretisation extremes: 200 control points, degree 7. */
   {
     const fz_discretization d200 = {200, 3, 4, FZ_KNOTS_GRADED};
