@@ -219,9 +219,15 @@ static void built_free(built_cases *b) {
   memset(b, 0, sizeof *b);
 }
 
+/* Models kept from the check to the solve, at most this many unknowns in
+ * all (a few tens of MB); the others are built again when their turn
+ * comes (building is cheap next to solving such models). */
+#define KEEP_UNKNOWNS 20000
+
 /* Validate everything but the solve: scenario, plugins, parameters, and the
  * model build (thickness laws, constraints). The models are kept in @p b
- * for `run` (so nothing is built twice), freed when @p b is NULL. */
+ * for `run`, so that nothing small is built twice (up to KEEP_UNKNOWNS;
+ * NULL entries are to be rebuilt); with @p b NULL each is freed at once. */
 static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
                           built_cases *b) {
   fz_error err = {0};
@@ -239,16 +245,21 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
     fz_scenario_free(s);
     return EXIT_FAIL;
   }
+  size_t kept = 0;
   for (int i = 0; i < s->ncases; ++i) {
-    local.models[i] =
-        fz_case_build(&s->cases[i], r, file, &local.res[i], &err);
-    if (!local.models[i]) {
+    fz_model *m = fz_case_build(&s->cases[i], r, file, &local.res[i], &err);
+    if (!m) {
       fprintf(stderr, "%s\n", err.msg);
       built_free(&local);
       fz_scenario_free(s);
       return EXIT_FAIL;
     }
     local.n = i + 1;
+    kept += local.res[i].ndof + local.res[i].nconstraints;
+    if (b && kept <= KEEP_UNKNOWNS)
+      local.models[i] = m;
+    else
+      fz_model_free(m);
   }
   if (b)
     *b = local;
@@ -344,7 +355,9 @@ static int cmd_run(const options *o) {
     fz_error err = {0};
     if (progress)
       fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
-    if (fz_case_solve(c, b.models[i], o->args[0], res, &err) < 0) {
+    if ((!b.models[i] &&
+         !(b.models[i] = fz_case_build(c, r, o->args[0], res, &err))) ||
+        fz_case_solve(c, b.models[i], o->args[0], res, &err) < 0) {
       if (progress)
         fputc('\n', stderr);
       fprintf(stderr, "%s\n", err.msg);

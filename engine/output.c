@@ -3,6 +3,7 @@
 #include <config.h>
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -13,10 +14,24 @@
 #include "numfmt.h"
 
 FILE *fz_output_open(const char *path) {
-  /* unlink, not remove: a directory in the way must stay and fail. */
-  if (unlink(path) != 0 && errno != ENOENT)
+  FILE *f;
+  int fd;
+  /* unlink, not remove: a directory in the way must stay and fail. A file
+   * that may be written but not removed (a directory we cannot write to)
+   * is rewritten in place, as before. */
+  if (unlink(path) != 0) {
+    if (errno == EACCES || errno == EPERM || errno == EROFS)
+      return fopen(path, "w");
+    if (errno != ENOENT)
+      return NULL;
+  }
+  /* O_EXCL: whatever appeared in between (a symbolic link) is not
+   * followed. */
+  if ((fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0)
     return NULL;
-  return fopen(path, "w");
+  if (!(f = fdopen(fd, "w")))
+    close(fd);
+  return f;
 }
 
 /* The time column is there in dynamic mode only. */

@@ -29,6 +29,17 @@
 /* A correction of the predicted point smaller than this (scaled) is never
  * a jump to another branch: such jumps change the configuration. */
 #define JUMP_MIN 1e-4
+/* The multipliers' scale for the convergence test near theta = 0, where
+ * they vanish: their size after this much drive (rad). Their round-off
+ * (measured 1e-12 N for the cross hinges, whose multipliers grow at
+ * ~100 N/rad) must stay well below the tolerance at this scale: at 1e-6 rad
+ * it did not, and Newton could not converge where a drive crossed 0 once
+ * the predictor was exact enough to start at the round-off. */
+#define LAM_FLOOR_ANGLE 1e-2
+/* A factorisation within this (scaled) distance of x serves as the one at
+ * x for the tangent and x'' once refined against K(x) (one or two sweeps
+ * reach round-off: the error shrinks by ~1e4 times the distance a sweep). */
+#define REUSE_DIST 1e-9
 /* Updates below this that no longer contract are round-off. */
 #define ROUNDOFF_FLOOR 1e-9
 /* Steps (rad along the path) of the central differences of the residual:
@@ -77,6 +88,7 @@ typedef struct walk {
   double *hist; /* the last PRED_POINTS converged points, oldest first */
   double hist_theta[PRED_POINTS];
   int nhist;
+  int restart; /* a step from the polynomial predictor was rejected */
 } walk;
 
 /* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
@@ -295,6 +307,22 @@ static void tangent(walk *w) {
   fz_kkt_solve(w->kkt, w->tan);
 }
 
+/* Start the predictor afresh from the converged point x at theta: the
+ * history is cut to x alone and the tangent taken from a factorisation at
+ * x, so the next steps use Taylor until the history fills again. Done when
+ * the drive reverses (the history would hold the angles ahead of it: equal
+ * nodes) and after a rejected step (the polynomial may be what failed). */
+static int restart_predictor(walk *w, double theta) {
+  w->nhist = 0;
+  history_push(w, theta);
+  w->have_prev = 0;
+  w->restart = 0;
+  if (factor_at(w, theta, NULL))
+    return -1;
+  tangent(w);
+  return 0;
+}
+
 
 /* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
 static void drive_rhs(const walk *w, double *b) {
@@ -311,7 +339,6 @@ static void drive_rhs(const walk *w, double *b) {
  * REFINE_RATIO) the round-off of b - K v in double is above the LU's error
  * (measured: 1e-6 against 3e-7, notch hinges at converged settings) and the
  * refinement against the nonlinear residual that follows corrects both. */
-#define REUSE_DIST 1e-9
 #define EXACT_SWEEPS 3
 #define EXACT_TOL 1e-13
 static int refine_exact(walk *w, double *v, const double *b) {
@@ -483,6 +510,17 @@ static int walk_to(walk *w, double *theta, double target, double *h,
         step >= fabs(d) * (1.0 - 1e-9) ? target : *theta + copysign(step, d);
     const double dth = th1 - *theta;
     int iters = 0, status;
+    if (w->nhist >= 2 &&
+        (w->restart || (th1 - w->hist_theta[w->nhist - 1]) *
+                               (w->hist_theta[w->nhist - 1] -
+                                w->hist_theta[w->nhist - 2]) <
+                           0.0) &&
+        restart_predictor(w, *theta) < 0)
+      return fz_error_set(
+          err, -1,
+          "the KKT matrix is singular at theta = %.6g deg (pivot ratio "
+          "%.2g): a bifurcation or limit point of the equilibrium path",
+          *theta / DEG, w->pivot_ratio);
     memcpy(w->xsave, w->x, w->N * sizeof *w->x);
     /* Predictor: once there are enough converged points, the polynomial
      * through them (Lagrange form), of error O(h^PRED_POINTS) and free.
@@ -546,22 +584,27 @@ static int walk_to(walk *w, double *theta, double target, double *h,
             "residual %.3g mm (scaled %.3g); likely cause: %s",
             th1 / DEG, step / DEG, iters, w->last_update, w->res_force,
             w->res_constraint, res, cause(status));
-      /* The next try starts from the saved point: its tangent is still in
-       * w->tan, and Newton factors afresh at the new predictor. */
+      /* The next try starts from the saved point with a shorter step:
+       * from its tangent (still in w->tan) while the history fills, or
+       * from a fresh start of the predictor. Newton factors afresh. */
+      w->restart = w->nhist == PRED_POINTS;
       continue;
     }
     w->st->steps++;
     w->last_iters = iters;
-    memcpy(w->tan_prev, w->tan, w->N * sizeof *w->tan);
-    w->theta_prev = *theta;
-    w->have_prev = 1;
+    if (w->nhist < PRED_POINTS) { /* the Taylor predictor's memory */
+      memcpy(w->tan_prev, w->tan, w->N * sizeof *w->tan);
+      w->theta_prev = *theta;
+      w->have_prev = 1;
+    }
     *theta = th1;
     history_push(w, th1);
     if (w->nhist < PRED_POINTS) {
       /* The tangent predicts the next step. Newton's last matrix was taken
-       * one update before x; after a slow convergence that update may not
-       * be small: factor at x itself. */
-      if (iters > 3 && factor_at(w, th1, NULL))
+       * an update or more before x, and the tangent from it is poor unless
+       * that was at round-off (the axial stiffness again: a predicted point
+       * 0.17 off after a restart of the predictor): factor at x itself. */
+      if (w->factor_dist > REUSE_DIST && factor_at(w, th1, NULL))
         return fz_error_set(
             err, -1,
             "the KKT matrix is singular at theta = %.6g deg (pivot ratio "
@@ -670,10 +713,11 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
     goto done;
   }
   tangent(&w);
-  /* Multipliers grow from zero; their size after a micro-radian of drive
-   * is the floor of the relative convergence test. */
+  /* Multipliers grow from zero: their size after LAM_FLOOR_ANGLE of drive
+   * is the floor of their relative convergence test, as the model's size
+   * is for the positions. */
   for (size_t i = w.ndof; i < w.N; ++i)
-    w.lam_floor = fmax(w.lam_floor, 1e-6 * fabs(w.tan[i]));
+    w.lam_floor = fmax(w.lam_floor, LAM_FLOOR_ANGLE * fabs(w.tan[i]));
   history_push(&w, 0.0);
 
   h = fmin(hmax, every);

@@ -95,8 +95,9 @@ void fz_run_result_clear(fz_run_result *res);
  * not truncated: rewriting a file whose blocks the file system has not yet
  * committed costs 0.5 ms on ext4 with online discard (measured; a rerun
  * of the paper's five hinges spent more time there than solving), and a
- * symbolic link is replaced rather than written through. NULL with errno
- * set on failure.
+ * symbolic link is replaced rather than written through. A file that can
+ * be written but not removed is rewritten in place. NULL with errno set
+ * on failure.
  */
 FILE *fz_output_open(const char *path);
 

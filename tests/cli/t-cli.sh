@@ -48,7 +48,7 @@ at() {
 # scene NAME: write $tmp/NAME.yaml from stdin.
 scene() { cat >"$tmp/$1.yaml"; }
 
-echo "1..41"
+echo "1..43"
 
 # ---------------------------------------------------------------- usage ---
 fz help --help
@@ -436,6 +436,17 @@ ok $? "converged leaf: stiffness = 133.3333333333 N mm/rad to 1e-7 at every row"
     if (!(ex <= 1e-7 && ey <= 1e-7)) bad = 1 }
   END { exit (bad || !seen) }' "$csv"
 ok $? "converged leaf: reference point at 90 deg = (50 + 200/pi, 200/pi) to 1e-7 mm"
+
+# A second run replaces the files of the first: a symbolic link put in the
+# place of a CSV is replaced, not written through.
+cp "$csv" "$tmp/exact-first.csv"
+echo untouched >"$tmp/link-target"
+rm -f "$csv" && ln -s "$tmp/link-target" "$csv"
+fz exact2 run "$tmp/exact.yaml" -o "$tmp/exact"
+[ $rc -eq 0 ] && [ ! -L "$csv" ] && cmp -s "$csv" "$tmp/exact-first.csv"
+ok $? "rerun into the same directory: exit 0, the CSV written anew, identical (exit $rc)"
+[ "$(cat "$tmp/link-target")" = untouched ]
+ok $? "rerun: a symbolic link in the CSV's place is replaced, its target untouched"
 
 # ------------------------------------------------------------- the paper ---
 fz paper run "$scenarios/paper.yaml" -o "$tmp/paper"
