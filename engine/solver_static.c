@@ -229,6 +229,10 @@ static double residual(walk *w, double theta) {
   }
   w->res_force = fmaxv;
   w->res_constraint = cmax;
+  /* Near theta = 0 the multipliers vanish: their floor, as in Newton's
+   * test, keeps the ratio meaningful (it reached 2e4 where a drive crossed
+   * 0). */
+  gmax = amax(gmax, w->lam_floor);
   return gmax > 0.0 ? fmax(fmaxv / gmax, cmax / w->m->lscale)
                     : fmax(fmaxv, cmax / w->m->lscale);
 }
