@@ -208,14 +208,17 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
 
   double *w1 = k->scale, *w2 = k->work;
   memset(B, 0, N * W * sizeof *B);
-  memset(w1, 0, N * sizeof *w1);
-  /* Scatter into the band, taking the row maxima on the way. */
-  for (size_t e = 0; e < k->nnz; ++e) {
-    const double v = k->dense[k->src[e]];
-    const size_t r = k->srow[e];
-    B[k->dst[e]] = v;
-    k->dense[k->src[e]] = 0.0;
-    w1[r] = dmax(w1[r], fabs(v));
+  /* Scatter into the band, taking the row maxima on the way (a row at a
+   * time, the maximum in a register; every row holds its diagonal). */
+  for (size_t i = 0; i < N; ++i) {
+    double mx = 0.0;
+    for (size_t e = k->rowptr[i]; e < k->rowptr[i + 1]; ++e) {
+      const double v = k->dense[k->src[e]];
+      B[k->dst[e]] = v;
+      k->dense[k->src[e]] = 0.0;
+      mx = dmax(mx, fabs(v));
+    }
+    w1[k->srow[k->rowptr[i]]] = mx;
   }
   /* Symmetric equilibration D K D, two Ruiz sweeps: every row and column
    * scaled by the inverse square root of its largest entry, twice. K is
@@ -227,10 +230,15 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
   for (size_t i = 0; i < N; ++i) {
     const size_t j0 = i > b ? i - b : 0, j1 = i + b < N ? i + b : N - 1;
     const double *row = B + BAND(k, i, 0);
-    double mx = 0.0;
-    for (size_t j = j0; j <= j1; ++j)
+    double mx = 0.0, m2 = 0.0; /* two chains: maxima do not round */
+    size_t j = j0;
+    for (; j + 1 <= j1; j += 2) {
       mx = dmax(mx, fabs(row[j]) * w1[j]);
-    mx *= w1[i];
+      m2 = dmax(m2, fabs(row[j + 1]) * w1[j + 1]);
+    }
+    if (j <= j1)
+      mx = dmax(mx, fabs(row[j]) * w1[j]);
+    mx = dmax(mx, m2) * w1[i];
     w2[i] = w1[i] * (mx > 0.0 ? 1.0 / sqrt(mx) : 1.0);
   }
   memcpy(k->scale, w2, N * sizeof *w2);
