@@ -21,7 +21,9 @@ noinst_HEADERS =
 # libflexzoo is made of it, and the flexzoo program links it in directly,
 # so that ./flexzoo in the build tree is the program itself rather than
 # libtool's wrapper script (which costs 7 ms a run, more than the paper's
-# five hinges take to solve).
+# five hinges take to solve). The program also links GSL, libyaml and
+# libltdl statically when it can (FZ_CLI_LIBS, m4/fz_static_cli.m4: 0.3 ms
+# of dynamic loading a run); the shared library links them dynamically.
 noinst_LTLIBRARIES = libflexzoo_core.la
 lib_LTLIBRARIES = libflexzoo.la
 libflexzoo_core_la_SOURCES = \
@@ -43,9 +45,9 @@ libflexzoo_core_la_SOURCES = \
 	engine/plot.c \
 	engine/cputime.c engine/cputime.h \
 	engine/error_util.c engine/error_util.h
-libflexzoo_core_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
 libflexzoo_la_SOURCES =
-libflexzoo_la_LIBADD = libflexzoo_core.la
+libflexzoo_la_LIBADD = libflexzoo_core.la \
+	$(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
 libflexzoo_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(FZ_LT_VERSION) \
 	-export-symbols-regex '^fz_'
 
@@ -65,7 +67,7 @@ pkgconfig_DATA = flexzoo.pc
 
 bin_PROGRAMS = flexzoo
 flexzoo_SOURCES = engine/cli.c
-flexzoo_LDADD = libflexzoo_core.la $(GSL_LIBS) $(YAML_LIBS)
+flexzoo_LDADD = libflexzoo_core.la $(FZ_CLI_LIBS) $(LIBM)
 
 dist_man_MANS = flexzoo.1
 

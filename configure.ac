@@ -20,6 +20,7 @@ PKG_INSTALLDIR
 AC_SUBST([FZ_LT_VERSION], [0:0:0])
 
 FZ_CHECK_DEPS
+FZ_STATIC_CLI
 FZ_COMPILER_WARNINGS
 FZ_ENABLE_SANITIZERS
 FZ_CHECK_GNUPLOT
@@ -32,4 +33,5 @@ flexzoo $PACKAGE_VERSION configured
   plugins:   $libdir/$PACKAGE/plugins
   plots:     ${GNUPLOT:-none (plots will be skipped)}
   sanitizers: $fz_enable_sanitizers
+  static GSL/libyaml/libltdl in the program: $fz_static_cli
 "])
