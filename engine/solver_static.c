@@ -49,9 +49,14 @@
 #define DIFF1_STEP 1e-4
 #define DIFF2_STEP 1.5e-2
 /* Converged points the predictor extrapolates through (a polynomial of
- * degree PRED_POINTS - 1). */
+ * degree PRED_POINTS - 1). Measured on the paper's and the converged
+ * settings: 6 points leave the crosses' predicted points ~2e-9 off at the
+ * paper's settings, above the tolerance, so those steps need a second
+ * Newton iteration; 8 bring them under it (whole run 5 % faster, converged
+ * settings unchanged). The extrapolation amplifies the points' round-off
+ * by at most 2^8 - 1, far below the tolerance. */
 #ifndef PRED_POINTS
-#define PRED_POINTS 6
+#define PRED_POINTS 8
 #endif
 
 enum {
