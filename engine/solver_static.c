@@ -58,6 +58,13 @@
 #ifndef PRED_POINTS
 #define PRED_POINTS 8
 #endif
+/* The polynomial takes over from the Taylor predictor once this many
+ * points are known (a cubic's error, ~1e-7 at 1 deg steps, is already no
+ * worse than Taylor's with an exact tangent, which costs a factorisation a
+ * step); its degree then grows with the history. */
+#ifndef PRED_MIN
+#define PRED_MIN 4
+#endif
 
 enum {
   NEWTON_OK = 0,
@@ -541,18 +548,19 @@ static int walk_to(walk *w, double *theta, double target, double *h,
      * with the tangent, plus a second-order term from the change of the
      * last two tangents when their secant is long enough to mean
      * something. */
-    if (w->nhist == PRED_POINTS) {
+    if (w->nhist >= PRED_MIN) {
+      const int np = w->nhist;
       double l[PRED_POINTS];
-      for (int i = 0; i < PRED_POINTS; ++i) {
+      for (int i = 0; i < np; ++i) {
         l[i] = 1.0;
-        for (int j = 0; j < PRED_POINTS; ++j)
+        for (int j = 0; j < np; ++j)
           if (j != i)
             l[i] *= (th1 - w->hist_theta[j]) /
                     (w->hist_theta[i] - w->hist_theta[j]);
       }
       for (size_t i = 0; i < w->N; ++i) {
         double v = 0.0;
-        for (int k = 0; k < PRED_POINTS; ++k)
+        for (int k = 0; k < np; ++k)
           v += l[k] * w->hist[(size_t)k * w->N + i];
         w->x[i] = v;
       }
@@ -596,19 +604,19 @@ static int walk_to(walk *w, double *theta, double target, double *h,
       /* The next try starts from the saved point with a shorter step:
        * from its tangent (still in w->tan) while the history fills, or
        * from a fresh start of the predictor. Newton factors afresh. */
-      w->restart = w->nhist == PRED_POINTS;
+      w->restart = w->nhist >= PRED_MIN;
       continue;
     }
     w->st->steps++;
     w->last_iters = iters;
-    if (w->nhist < PRED_POINTS) { /* the Taylor predictor's memory */
+    if (w->nhist < PRED_MIN) { /* the Taylor predictor's memory */
       memcpy(w->tan_prev, w->tan, w->N * sizeof *w->tan);
       w->theta_prev = *theta;
       w->have_prev = 1;
     }
     *theta = th1;
     history_push(w, th1);
-    if (w->nhist < PRED_POINTS) {
+    if (w->nhist < PRED_MIN) {
       /* The tangent predicts the next step. Newton's last matrix was taken
        * an update or more before x, and the tangent from it is poor unless
        * that was at round-off (the axial stiffness again: a predicted point
