@@ -15,12 +15,12 @@ struct fz_kkt {
   size_t N, b, W; /* order, bandwidth, band row length 3b + 1 */
   double *dense;  /* N x N assembly buffer, zero outside assembly */
   size_t nnz;
-  size_t *src, *dst; /* pattern: dense index -> band index */
-  size_t *srow;      /* pattern: new row of each entry */
+  size_t *src, *dst;    /* pattern: dense index -> band index */
+  size_t *srow;         /* pattern: new row of each entry */
   size_t *rowptr, *col; /* pattern by original rows (CSR), for apply */
-  double *band;      /* N x W: row i holds columns i - b .. i + 2b */
-  double *scale;     /* symmetric equilibration D, by new index */
-  size_t *perm;      /* perm[new] = old */
+  double *band;         /* N x W: row i holds columns i - b .. i + 2b */
+  double *scale;        /* symmetric equilibration D, by new index */
+  size_t *perm;         /* perm[new] = old */
   size_t *piv;
   double *rpiv; /* reciprocal pivots, for the back-substitution */
   double *work;
@@ -118,9 +118,8 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
   if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->srow ||
-      !k->col || !k->rowptr ||
-      !k->dense ||
-      !k->scale || !k->piv || !k->rpiv || !k->work) {
+      !k->col || !k->rowptr || !k->dense || !k->scale || !k->piv || !k->rpiv ||
+      !k->work) {
     free(ptr);
     free(adj);
     free(inv);

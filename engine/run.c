@@ -158,8 +158,9 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   m = fz_model_new(pe->type, res->params, &c->material, c->depth, &c->disc,
                    err);
   /* Mass matrices exist only where they are needed. */
-  if (m && (c->solver.kind == FZ_SOLVER_DYNAMIC ||
-            (c->output.quantities & FZ_Q_FREQUENCIES)) &&
+  if (m &&
+      (c->solver.kind == FZ_SOLVER_DYNAMIC ||
+       (c->output.quantities & FZ_Q_FREQUENCIES)) &&
       fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
     fz_model_free(m);
     m = NULL;

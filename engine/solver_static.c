@@ -339,45 +339,33 @@ static int restart_predictor(walk *w, double theta) {
   return 0;
 }
 
-
 /* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
 static void drive_rhs(const walk *w, double *b) {
   memset(b, 0, w->N * sizeof *b);
   b[w->ndof + w->drive_row] = -1.0;
 }
 
-/* Iterative refinement of K(x) v = b, K(x) assembled (not factored) in the
- * KKT workspace and the LU taken at a point within REUSE_DIST of x: each
- * sweep shrinks the error by about the relative change of the matrix
- * (measured up to ~1e4 times the distance: the axial stiffness), so one or
- * two sweeps reach round-off. < 0 when they do not. Used for
+/* One sweep of iterative refinement of K(x) v = b, K(x) assembled (not
+ * factored) in the KKT workspace and the LU taken at a point within
+ * REUSE_DIST of x. A sweep shrinks the error by about the relative change
+ * of the matrix (measured up to ~1e4 times the distance: the axial
+ * stiffness), so one takes the error of the solve with the near LU, 1e-7
+ * to 1e-5, to round-off (measured: a second sweep moves the result by
+ * 6e-13 to 8e-11). A correction above EXACT_MAX says the LU was not that
+ * close after all: < 0, and the caller factors at x. Used for
  * well-conditioned matrices only: for the others (pivot ratio below
  * REFINE_RATIO) the round-off of b - K v in double is above the LU's error
  * (measured: 1e-6 against 3e-7, notch hinges at converged settings) and the
  * refinement against the nonlinear residual that follows corrects both. */
-#define EXACT_SWEEPS 3
-#define EXACT_TOL 1e-13
+#define EXACT_MAX 1e-4
 static int refine_exact(walk *w, double *v, const double *b) {
-  double prev = HUGE_VAL;
-  for (int sweep = 0; sweep < EXACT_SWEEPS; ++sweep) {
-    double d, rho;
-    fz_kkt_apply(w->kkt, v, w->dx);
-    for (size_t i = 0; i < w->N; ++i)
-      w->dx[i] = b[i] - w->dx[i];
-    fz_kkt_solve(w->kkt, w->dx);
-    for (size_t i = 0; i < w->N; ++i)
-      v[i] += w->dx[i];
-    /* Done when the error left, estimated from the contraction as in
-     * Newton, is below EXACT_TOL: typically after the second sweep, whose
-     * correction is already at the round-off floor (measured 1e-13 to
-     * 1e-11 after 1e-7 to 1e-6 in the first). */
-    d = rel_size(w, w->dx, v);
-    rho = d / prev;
-    if (d <= EXACT_TOL || (rho < 1.0 && d * rho / (1.0 - rho) <= EXACT_TOL))
-      return 0;
-    prev = d;
-  }
-  return -1;
+  fz_kkt_apply(w->kkt, v, w->dx);
+  for (size_t i = 0; i < w->N; ++i)
+    w->dx[i] = b[i] - w->dx[i];
+  fz_kkt_solve(w->kkt, w->dx);
+  for (size_t i = 0; i < w->N; ++i)
+    v[i] += w->dx[i];
+  return rel_size(w, w->dx, v) <= EXACT_MAX ? 0 : -1;
 }
 
 static int curvature(walk *w, double theta, int *exact);
@@ -395,8 +383,7 @@ static int derivatives(walk *w, double theta, int order) {
   if (w->factor_dist > STALE_UPDATE && w->factor_dist <= REUSE_DIST &&
       w->last_ratio <= REFINE_RATIO) {
     /* refine() below, against the residual, takes care of it */
-  } else if (w->factor_dist > STALE_UPDATE &&
-             w->factor_dist <= REUSE_DIST) {
+  } else if (w->factor_dist > STALE_UPDATE && w->factor_dist <= REUSE_DIST) {
     const double ta = fz_walltime();
     fz_model_kkt(w->m, w->x, theta, NULL, fz_kkt_matrix(w->kkt));
     w->st->time_assembly += fz_walltime() - ta;
@@ -527,10 +514,10 @@ static int walk_to(walk *w, double *theta, double target, double *h,
     const double dth = th1 - *theta;
     int iters = 0, status;
     if (w->nhist >= 2 &&
-        (w->restart || (th1 - w->hist_theta[w->nhist - 1]) *
-                               (w->hist_theta[w->nhist - 1] -
-                                w->hist_theta[w->nhist - 2]) <
-                           0.0) &&
+        (w->restart ||
+         (th1 - w->hist_theta[w->nhist - 1]) *
+                 (w->hist_theta[w->nhist - 1] - w->hist_theta[w->nhist - 2]) <
+             0.0) &&
         restart_predictor(w, *theta) < 0)
       return fz_error_set(
           err, -1,

@@ -34,11 +34,11 @@ static int on_point(const fz_path_point *pt, void *ctx) {
   return 0;
 }
 
-static int walk(const fz_hinge_type *t, const fz_discretization *d,
-                double from, double to, double every, double max_step,
-                curve *c, fz_solver_stats *st, fz_error *err) {
-  const fz_solver_options opt = {FZ_SOLVER_STATIC, 1e-10, 25, max_step,
-                                 0.0,              0.8};
+static int walk(const fz_hinge_type *t, const fz_discretization *d, double from,
+                double to, double every, double max_step, curve *c,
+                fz_solver_stats *st, fz_error *err) {
+  const fz_solver_options opt = {FZ_SOLVER_STATIC, 1e-10, 25,
+                                 max_step,         0.0,   0.8};
   const fz_drive drive = {from, to, 10.0, FZ_PROFILE_RAMP};
   fz_model *m = fz_model_new(t, NULL, &mat, 1.0, d, err);
   int rc;
@@ -95,11 +95,11 @@ int main(void) {
     /* References from 0, both ways as far as the case goes. */
     ref_pos.n = ref_neg.n = 0;
     rc = (fmax(dc->from, dc->to) > 0.0 &&
-          walk(pe->type, &dc->disc, 0.0, fmax(dc->from, dc->to), REF_EVERY,
-               5.0, &ref_pos, NULL, &err) < 0) ||
+          walk(pe->type, &dc->disc, 0.0, fmax(dc->from, dc->to), REF_EVERY, 5.0,
+               &ref_pos, NULL, &err) < 0) ||
          (fmin(dc->from, dc->to) < 0.0 &&
-          walk(pe->type, &dc->disc, 0.0, fmin(dc->from, dc->to), REF_EVERY,
-               5.0, &ref_neg, NULL, &err) < 0);
+          walk(pe->type, &dc->disc, 0.0, fmin(dc->from, dc->to), REF_EVERY, 5.0,
+               &ref_neg, NULL, &err) < 0);
     rc = rc || walk(pe->type, &dc->disc, dc->from, dc->to, dc->every,
                     dc->max_step, &run, &st, &err) < 0;
     if (rc) {

@@ -228,11 +228,11 @@ int main(void) {
    * solver walks 0 -> 60 deg first, then the predictor's history, taken
    * on the way out, must serve the way back (60 -> 10 deg every 1 deg,
    * uneven last step of 0.5 deg). */
-  rc = leaf_run(100.0, 2.0, 100.0, 20000.0, 1.0, &conv, 60.0, 9.5, 1.0, 5.0,
-                &a, &err);
+  rc = leaf_run(100.0, 2.0, 100.0, 20000.0, 1.0, &conv, 60.0, 9.5, 1.0, 5.0, &a,
+                &err);
   tap_ok(rc == 0 && a.n == 52 && a.eT <= 1e-8 && a.ez <= 1e-8,
-         "drive 60 -> 9.5 deg every 1 deg: %d rows, errors %.2e %.2e (%s)",
-         a.n, a.eT, a.ez, rc ? err.msg : "ok");
+         "drive 60 -> 9.5 deg every 1 deg: %d rows, errors %.2e %.2e (%s)", a.n,
+         a.eT, a.ez, rc ? err.msg : "ok");
 
   /* Discretisation extremes: 200 control points, degree 7. */
   {
