@@ -48,13 +48,13 @@
  * derivative of the tangent stiffness that x'' needs. */
 #define DIFF1_STEP 1e-4
 #define DIFF2_STEP 1.5e-2
-/* Converged points the predictor extrapolates through (a polynomial of
- * degree PRED_POINTS - 1). Measured on the paper's and the converged
- * settings: 6 points leave the crosses' predicted points ~2e-9 off at the
- * paper's settings, above the tolerance, so those steps need a second
- * Newton iteration; 8 bring them under it (whole run 5 % faster, converged
- * settings unchanged). The extrapolation amplifies the points' round-off
- * by at most 2^8 - 1, far below the tolerance. */
+/* Converged points the predictor extrapolates through, at most (a
+ * polynomial of degree PRED_POINTS - 1; fewer for short steps, see
+ * walk_to). Measured on the paper's and the converged settings: 6 points
+ * leave the crosses' predicted points ~2e-9 off at the paper's settings,
+ * above the tolerance, so those steps need a second Newton iteration; 8
+ * bring them under it (whole run 5 % faster, converged settings
+ * unchanged). */
 #ifndef PRED_POINTS
 #define PRED_POINTS 8
 #endif
@@ -64,6 +64,9 @@
  * step); its degree then grows with the history. */
 #ifndef PRED_MIN
 #define PRED_MIN 4
+#endif
+#if PRED_MIN < 2 || PRED_MIN > 4 || PRED_POINTS < 8
+#error "the predictor needs 2 <= PRED_MIN <= 4 and PRED_POINTS >= 8"
 #endif
 
 enum {
@@ -365,7 +368,26 @@ static int refine_exact(walk *w, double *v, const double *b) {
   fz_kkt_solve(w->kkt, w->dx);
   for (size_t i = 0; i < w->N; ++i)
     v[i] += w->dx[i];
-  return rel_size(w, w->dx, v) <= EXACT_MAX ? 0 : -1;
+  {
+    /* Size of the correction: positions against v's, multipliers against
+     * v's or, where those vanish (the leaf's x'' multipliers: its torque is
+     * linear), against the multipliers' rate at theta = 0. */
+    double nq = 0.0, uq = 0.0, nl = 0.0, ul = w->lam_floor / LAM_FLOOR_ANGLE;
+    for (size_t i = 0; i < w->ndof; ++i) {
+      nq = amax(nq, fabs(w->dx[i]));
+      uq = amax(uq, fabs(v[i]));
+    }
+    for (size_t i = w->ndof; i < w->N; ++i) {
+      nl = amax(nl, fabs(w->dx[i]));
+      ul = amax(ul, fabs(v[i]));
+    }
+    if (!all_finite(w->dx, w->N))
+      return -1;
+    return (uq > 0.0 ? nq / uq : nq) <= EXACT_MAX &&
+                   (ul > 0.0 ? nl / ul : nl) <= EXACT_MAX
+               ? 0
+               : -1;
+  }
 }
 
 static int curvature(walk *w, double theta, int *exact);
@@ -506,7 +528,12 @@ static void fill_point(walk *w, double theta, int order, int iters, double res,
 static int walk_to(walk *w, double *theta, double target, double *h,
                    double hmax, fz_error *err) {
   while (*theta != target) {
-    const double d = target - *theta, step = fmin(*h, fabs(d));
+    /* The distance to the target in equal steps of at most h, so that no
+     * sliver of a step is left over before it (its nearly coincident
+     * point would spoil the predictor's polynomial). */
+    const double d = target - *theta;
+    const double nsteps = ceil(fabs(d) / *h * (1.0 - 1e-9));
+    const double step = nsteps <= 1.0 ? fabs(d) : fabs(d) / nsteps;
     /* Land exactly on the target when the step falls short of it only by
      * round-off (no micro-steps). */
     const double th1 =
@@ -536,19 +563,29 @@ static int walk_to(walk *w, double *theta, double target, double *h,
      * last two tangents when their secant is long enough to mean
      * something. */
     if (w->nhist >= PRED_MIN) {
-      const int np = w->nhist;
+      /* The most recent np points: as many as the step needs. Each point
+       * more cuts the truncation error by about the step in rad but
+       * amplifies the points' own error (Newton's, up to the tolerance)
+       * by about twice as much: at 1 deg steps 8 points pay, at 0.1 deg 6
+       * already reach round-off, below 0.01 deg 4 (measured: 8 points at
+       * 0.0007 deg steps took 1.5 times the Newton iterations of 6). */
+      const double adth = fabs(dth);
+      const int want = adth >= 0.5 * DEG    ? 8
+                       : adth >= 0.02 * DEG ? 6
+                                            : 4;
+      const int np = w->nhist < want ? w->nhist : want, o = w->nhist - np;
+      const double *th = w->hist_theta + o;
       double l[PRED_POINTS];
       for (int i = 0; i < np; ++i) {
         l[i] = 1.0;
         for (int j = 0; j < np; ++j)
           if (j != i)
-            l[i] *= (th1 - w->hist_theta[j]) /
-                    (w->hist_theta[i] - w->hist_theta[j]);
+            l[i] *= (th1 - th[j]) / (th[i] - th[j]);
       }
       for (size_t i = 0; i < w->N; ++i) {
         double v = 0.0;
         for (int k = 0; k < np; ++k)
-          v += l[k] * w->hist[(size_t)k * w->N + i];
+          v += l[k] * w->hist[(size_t)(o + k) * w->N + i];
         w->x[i] = v;
       }
     } else if (w->have_prev &&
