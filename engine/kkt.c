@@ -16,7 +16,7 @@ struct fz_kkt {
   double *dense;  /* N x N assembly buffer, zero outside assembly */
   size_t nnz;
   size_t *src, *dst;    /* pattern: dense index -> band index */
-  size_t *srow;         /* pattern: new row of each entry */
+  size_t *inv;          /* new index of each original row */
   size_t *rowptr, *col; /* pattern by original rows (CSR), for apply */
   double *band;         /* N x W: row i holds columns i - b .. i + 2b */
   double *scale;        /* symmetric equilibration D, by new index */
@@ -105,11 +105,10 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
       nnz += pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0;
   ptr = calloc(N + 1, sizeof *ptr);
   adj = malloc((nnz + 1) * sizeof *adj);
-  inv = malloc(N * sizeof *inv);
+  inv = k->inv = malloc(N * sizeof *inv); /* kept: the scatter needs it */
   k->perm = malloc(N * sizeof *k->perm);
   k->src = malloc((nnz + N) * sizeof *k->src);
   k->dst = malloc((nnz + N) * sizeof *k->dst);
-  k->srow = malloc((nnz + N) * sizeof *k->srow);
   k->col = malloc((nnz + N) * sizeof *k->col);
   k->rowptr = malloc((N + 1) * sizeof *k->rowptr);
   k->dense = calloc(N * N, sizeof *k->dense);
@@ -117,12 +116,10 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   k->piv = malloc(N * sizeof *k->piv);
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
-  if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->srow ||
-      !k->col || !k->rowptr || !k->dense || !k->scale || !k->piv || !k->rpiv ||
-      !k->work) {
+  if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->col ||
+      !k->rowptr || !k->dense || !k->scale || !k->piv || !k->rpiv || !k->work) {
     free(ptr);
     free(adj);
-    free(inv);
     fz_kkt_free(k);
     return NULL;
   }
@@ -160,7 +157,6 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
         k->src[nnz] = i * N + j;
         k->col[nnz] = j;
         k->dst[nnz] = BAND(k, inv[i], inv[j]);
-        k->srow[nnz] = inv[i];
         ++nnz;
         if (inv[j] > k->last0[inv[i]])
           k->last0[inv[i]] = inv[j];
@@ -170,7 +166,6 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
   k->nnz = nnz;
   free(ptr);
   free(adj);
-  free(inv);
   if (!k->band || !k->last0 || !k->last) {
     fz_kkt_free(k);
     return NULL;
@@ -184,7 +179,7 @@ void fz_kkt_free(fz_kkt *k) {
   free(k->dense);
   free(k->src);
   free(k->dst);
-  free(k->srow);
+  free(k->inv);
   free(k->col);
   free(k->rowptr);
   free(k->band);
@@ -217,7 +212,7 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
       k->dense[k->src[e]] = 0.0;
       mx = dmax(mx, fabs(v));
     }
-    w1[k->srow[k->rowptr[i]]] = mx;
+    w1[k->inv[i]] = mx;
   }
   /* Symmetric equilibration D K D, two Ruiz sweeps: every row and column
    * scaled by the inverse square root of its largest entry, twice. K is

@@ -277,9 +277,11 @@ static void residual_dir(walk *w, double theta, const double *v, double dth,
 }
 
 /* Scaled size of v relative to u (positions by the model size, angles and
- * multipliers by the largest entry of u of their kind). */
-static double rel_size(const walk *w, const double *v, const double *u) {
-  double nq = 0.0, uq = 0.0, nl = 0.0, ul = 0.0;
+ * multipliers by the largest entry of u of their kind, the multipliers'
+ * at least lfloor). */
+static double rel_size_floor(const walk *w, const double *v, const double *u,
+                             double lfloor) {
+  double nq = 0.0, uq = 0.0, nl = 0.0, ul = lfloor;
   for (size_t i = 0; i < w->ndof; ++i) {
     nq = amax(nq, fabs(v[i]));
     uq = amax(uq, fabs(u[i]));
@@ -289,6 +291,10 @@ static double rel_size(const walk *w, const double *v, const double *u) {
     ul = amax(ul, fabs(u[i]));
   }
   return fmax(uq > 0.0 ? nq / uq : nq, ul > 0.0 ? nl / ul : nl);
+}
+
+static double rel_size(const walk *w, const double *v, const double *u) {
+  return rel_size_floor(w, v, u, 0.0);
 }
 
 /* One sweep of iterative refinement of D_(v,dth) F = rhs (the tangent:
@@ -316,13 +322,18 @@ static void refine(walk *w, double theta, double *v, const double *rhs,
       v[i] += w->dx[i];
 }
 
+/* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
+static void drive_rhs(const walk *w, double *b) {
+  memset(b, 0, w->N * sizeof *b);
+  b[w->ndof + w->drive_row] = -1.0;
+}
+
 /* Path tangent dx/dtheta at the current x from the last factorisation:
  * K t = -F_theta = -e_drive, i.e. d/ds F(x + s t, theta + s) = 0. It is the
  * predictor of the next step, computed the same way whatever the output
  * asks for, so the path (and every torque) does not depend on it. */
 static void tangent(walk *w) {
-  memset(w->tan, 0, w->N * sizeof *w->tan);
-  w->tan[w->ndof + w->drive_row] = -1.0;
+  drive_rhs(w, w->tan);
   fz_kkt_solve(w->kkt, w->tan);
 }
 
@@ -340,12 +351,6 @@ static int restart_predictor(walk *w, double theta) {
     return -1;
   tangent(w);
   return 0;
-}
-
-/* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
-static void drive_rhs(const walk *w, double *b) {
-  memset(b, 0, w->N * sizeof *b);
-  b[w->ndof + w->drive_row] = -1.0;
 }
 
 /* One sweep of iterative refinement of K(x) v = b, K(x) assembled (not
@@ -368,26 +373,13 @@ static int refine_exact(walk *w, double *v, const double *b) {
   fz_kkt_solve(w->kkt, w->dx);
   for (size_t i = 0; i < w->N; ++i)
     v[i] += w->dx[i];
-  {
-    /* Size of the correction: positions against v's, multipliers against
-     * v's or, where those vanish (the leaf's x'' multipliers: its torque is
-     * linear), against the multipliers' rate at theta = 0. */
-    double nq = 0.0, uq = 0.0, nl = 0.0, ul = w->lam_floor / LAM_FLOOR_ANGLE;
-    for (size_t i = 0; i < w->ndof; ++i) {
-      nq = amax(nq, fabs(w->dx[i]));
-      uq = amax(uq, fabs(v[i]));
-    }
-    for (size_t i = w->ndof; i < w->N; ++i) {
-      nl = amax(nl, fabs(w->dx[i]));
-      ul = amax(ul, fabs(v[i]));
-    }
-    if (!all_finite(w->dx, w->N))
-      return -1;
-    return (uq > 0.0 ? nq / uq : nq) <= EXACT_MAX &&
-                   (ul > 0.0 ? nl / ul : nl) <= EXACT_MAX
-               ? 0
-               : -1;
-  }
+  /* Multipliers that vanish (the leaf's x'' ones: its torque is linear)
+   * are measured against the multipliers' rate at theta = 0. A NaN fails. */
+  return all_finite(w->dx, w->N) &&
+                 rel_size_floor(w, w->dx, v, w->lam_floor / LAM_FLOOR_ANGLE) <=
+                     EXACT_MAX
+             ? 0
+             : -1;
 }
 
 static int curvature(walk *w, double theta, int *exact);
@@ -570,9 +562,7 @@ static int walk_to(walk *w, double *theta, double target, double *h,
        * already reach round-off, below 0.01 deg 4 (measured: 8 points at
        * 0.0007 deg steps took 1.5 times the Newton iterations of 6). */
       const double adth = fabs(dth);
-      const int want = adth >= 0.5 * DEG    ? 8
-                       : adth >= 0.02 * DEG ? 6
-                                            : 4;
+      const int want = adth >= 0.5 * DEG ? 8 : adth >= 0.02 * DEG ? 6 : 4;
       const int np = w->nhist < want ? w->nhist : want, o = w->nhist - np;
       const double *th = w->hist_theta + o;
       double l[PRED_POINTS];

@@ -735,73 +735,75 @@ static int cmd_peer(int argc, char **argv) {
 
 /* ---------------------------------------------------------------- time --- */
 
-static int cmd_time(int argc, char **argv) {
-  struct rusage ru;
-  int status;
-  pid_t pid;
-  FILE *f;
-  if (argc < 2) {
-    fprintf(stderr, "usage: bench time FILE CMD [ARGS...]\n");
-    return 2;
-  }
-  if ((pid = fork()) < 0) {
-    perror("bench: fork");
-    return 1;
-  }
-  if (pid == 0) {
-    execvp(argv[1], argv + 1);
-    perror(argv[1]);
-    _exit(127);
-  }
-  /* The only child: its usage is all of RUSAGE_CHILDREN. */
-  if (waitpid(pid, &status, 0) < 0 || getrusage(RUSAGE_CHILDREN, &ru) < 0) {
-    perror("bench: waitpid");
-    return 1;
-  }
-  if (!(f = fopen(argv[0], "w"))) {
-    fprintf(stderr, "bench: %s: %s\n", argv[0], strerror(errno));
-    return 1;
-  }
-  fprintf(f, "%.6f\n",
-          (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
-              (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec);
-  if (fclose(f))
-    return 1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
-
-/* Whole-process cost: CMD run N times (after two warm-up runs, output
- * discarded), each timed from fork to exit (wall, CLOCK_MONOTONIC) and by
- * its own rusage (CPU, user + system). Prints "wall_median_ms wall_min_ms
- * cpu_median_ms". */
 static double wall_now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int run_once(char **argv, double *wall, double *cpu) {
+/* Run CMD (argv) as a child, its output discarded when quiet; its wall
+ * time from fork to exit and its own CPU time (user + system), s. Returns
+ * its exit status, 127 when it could not be run, or -1 (with a message)
+ * when fork or wait failed. */
+static double children_cpu(void) {
   struct rusage ru;
-  int status;
-  const double t0 = wall_now();
-  const pid_t pid = fork();
-  if (pid < 0)
-    return -1;
-  if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout) ||
-        !freopen("/dev/null", "w", stderr))
-      _exit(127);
-    execvp(argv[0], argv);
-    _exit(127);
-  }
-  if (wait4(pid, &status, 0, &ru) < 0)
-    return -1;
-  *wall = wall_now() - t0;
-  *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+  if (getrusage(RUSAGE_CHILDREN, &ru) < 0)
+    return 0.0;
+  return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
          (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
 }
 
+static int run_child(char **argv, int quiet, double *wall, double *cpu) {
+  int status;
+  /* The children's usage is cumulative over the waited-for ones: the
+   * difference is this child's. */
+  const double c0 = children_cpu(), t0 = wall_now();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    perror("bench: fork");
+    return -1;
+  }
+  if (pid == 0) {
+    if (quiet && (!freopen("/dev/null", "w", stdout) ||
+                  !freopen("/dev/null", "w", stderr)))
+      _exit(127);
+    execvp(argv[0], argv);
+    perror(argv[0]);
+    _exit(127);
+  }
+  if (waitpid(pid, &status, 0) < 0) {
+    perror("bench: waitpid");
+    return -1;
+  }
+  *wall = wall_now() - t0;
+  *cpu = children_cpu() - c0;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+static int cmd_time(int argc, char **argv) {
+  double wall, cpu;
+  int rc;
+  FILE *f;
+  if (argc < 2) {
+    fprintf(stderr, "usage: bench time FILE CMD [ARGS...]\n");
+    return 2;
+  }
+  if ((rc = run_child(argv + 1, 0, &wall, &cpu)) < 0)
+    return 1;
+  if (!(f = fopen(argv[0], "w"))) {
+    fprintf(stderr, "bench: %s: %s\n", argv[0], strerror(errno));
+    return 1;
+  }
+  fprintf(f, "%.6f\n", cpu);
+  if (fclose(f))
+    return 1;
+  return rc;
+}
+
+/* Whole-process cost: CMD run N times (after two warm-up runs, output
+ * discarded), each timed from fork to exit (wall, CLOCK_MONOTONIC) and by
+ * its own rusage (CPU, user + system). Prints "wall_median_ms wall_min_ms
+ * cpu_median_ms". */
 static int cmd_process(int argc, char **argv) {
   const int n = argc >= 2 ? atoi(argv[0]) : 0;
   double *wall, *cpu, w, c;
@@ -814,7 +816,7 @@ static int cmd_process(int argc, char **argv) {
   if (!wall || !cpu)
     return 1;
   for (int i = -2; i < n; ++i) {
-    if (run_once(argv + 1, &w, &c) < 0) {
+    if (run_child(argv + 1, 1, &w, &c) != 0) {
       fprintf(stderr, "bench: %s failed\n", argv[1]);
       return 1;
     }
