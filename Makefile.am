@@ -28,23 +28,25 @@ noinst_LTLIBRARIES = libflexzoo_core.la
 lib_LTLIBRARIES = libflexzoo.la
 libflexzoo_core_la_SOURCES = \
 	engine/version.c \
-	engine/scenario.c \
 	engine/registry.c \
-	engine/bspline.c engine/bspline.h \
-	engine/beam.c engine/beam.h \
-	engine/constraint.c engine/constraint.h \
-	engine/model.c engine/model_internal.h \
-	engine/kkt.c engine/kkt.h \
-	engine/solver_static.c engine/strain_density.h \
-	engine/solver_dynamic.c \
-	engine/modal.c \
-	engine/invariants.c \
 	engine/run.c \
-	engine/output.c \
-	engine/numfmt.c engine/numfmt.h \
-	engine/plot.c \
-	engine/cputime.c engine/cputime.h \
-	engine/error_util.c engine/error_util.h
+	engine/util/cputime.c engine/util/cputime.h \
+	engine/util/error_util.c engine/util/error_util.h \
+	engine/numerics/bspline.c engine/numerics/bspline.h \
+	engine/numerics/beam.c engine/numerics/beam.h \
+	engine/numerics/strain_density.h \
+	engine/numerics/constraint.c engine/numerics/constraint.h \
+	engine/numerics/model.c engine/numerics/model_internal.h \
+	engine/numerics/model_check.c \
+	engine/numerics/kkt.c engine/numerics/kkt.h \
+	engine/numerics/solver_static.c \
+	engine/numerics/solver_dynamic.c \
+	engine/numerics/modal.c \
+	engine/numerics/invariants.c \
+	engine/io/scenario.c \
+	engine/io/output.c \
+	engine/io/numfmt.c engine/io/numfmt.h \
+	engine/io/plot.c
 libflexzoo_la_SOURCES =
 libflexzoo_la_LIBADD = libflexzoo_core.la \
 	$(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
@@ -55,6 +57,7 @@ flexzooincludedir = $(includedir)/flexzoo
 flexzooinclude_HEADERS = \
 	engine/flexzoo/flexzoo.h \
 	engine/flexzoo/plugin.h \
+	engine/flexzoo/settings.h \
 	engine/flexzoo/scenario.h \
 	engine/flexzoo/registry.h \
 	engine/flexzoo/model.h \
@@ -66,7 +69,7 @@ flexzooinclude_HEADERS = \
 pkgconfig_DATA = flexzoo.pc
 
 bin_PROGRAMS = flexzoo
-flexzoo_SOURCES = engine/cli.c
+flexzoo_SOURCES = engine/cli/cli.c
 flexzoo_LDADD = libflexzoo_core.la $(FZ_CLI_LIBS) $(LIBM)
 
 dist_man_MANS = flexzoo.1
@@ -180,6 +183,10 @@ TESTS += tests/plugin/t-loader tests/plugin/t-conformance \
 	tests/plugin/t-template.sh
 dist_check_SCRIPTS += tests/plugin/t-template.sh
 
+# The layer rule: the numerics include nothing of scenarios, output, plots.
+TESTS += tests/unit/t-layers.sh
+dist_check_SCRIPTS += tests/unit/t-layers.sh
+
 # Golden tests of the real flexzoo binary (tests/cli/t-cli.sh, TAP).
 TESTS += tests/cli/t-cli.sh
 dist_check_SCRIPTS += tests/cli/t-cli.sh
@@ -199,8 +206,6 @@ clean-local:
 	-rm -rf out
 
 # ------------------------------------------------------------ hardening ---
-# The structural model check before the first solve (issue 7).
-libflexzoo_core_la_SOURCES += engine/model_check.c
 
 # Misbehaving plugins (tests/plugin/hostile, built by make check, never
 # installed) and the test that drives them.
@@ -286,12 +291,12 @@ FUZZ_SANITIZE = -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined -fno-omit-frame-pointer
 FUZZ_TARGET = tests/fuzz/fuzz-scenario-libfuzzer
 $(FUZZ_TARGET): $(srcdir)/tests/fuzz/fuzz_scenario.c \
-		$(srcdir)/engine/scenario.c $(srcdir)/engine/flexzoo/scenario.h \
+		$(srcdir)/engine/io/scenario.c $(srcdir)/engine/flexzoo/scenario.h \
 		$(srcdir)/engine/flexzoo/plugin.h
 	@$(MKDIR_P) tests/fuzz
 	$(FUZZ_CC) -g -O1 $(FUZZ_SANITIZE) -DFZ_LIBFUZZER -I$(srcdir)/engine \
 	  $(YAML_CFLAGS) $(srcdir)/tests/fuzz/fuzz_scenario.c \
-	  $(srcdir)/engine/scenario.c $(YAML_LIBS) -lm -o $@
+	  $(srcdir)/engine/io/scenario.c $(YAML_LIBS) -lm -o $@
 fuzz: $(FUZZ_TARGET)
 	rm -rf tests/fuzz/seeds
 	$(MKDIR_P) tests/fuzz/seeds tests/fuzz/work tests/fuzz/artifacts

@@ -10,8 +10,8 @@
 #include <flexzoo/model.h>
 #include <flexzoo/run.h>
 
-#include "cputime.h"
-#include "error_util.h"
+#include "util/cputime.h"
+#include "util/error_util.h"
 
 int fz_quantities_order(unsigned q) {
   if (q & FZ_Q_INFLECTION)

@@ -13,7 +13,7 @@
 #define FLEXZOO_MODEL_H
 
 #include <flexzoo/plugin.h>
-#include <flexzoo/scenario.h>
+#include <flexzoo/settings.h>
 
 #ifdef __cplusplus
 extern "C" {

@@ -14,7 +14,7 @@
 #define FLEXZOO_SOLVER_H
 
 #include <flexzoo/model.h>
-#include <flexzoo/scenario.h>
+#include <flexzoo/settings.h>
 
 #ifdef __cplusplus
 extern "C" {

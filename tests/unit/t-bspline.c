@@ -7,7 +7,7 @@
 #include <gsl/gsl_bspline.h>
 #include <gsl/gsl_version.h>
 
-#include "../../engine/bspline.h"
+#include "../../engine/numerics/bspline.h"
 #include "../tap.h"
 
 #define MAXN 64

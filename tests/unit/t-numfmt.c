@@ -1,7 +1,7 @@
 /* t-numfmt.c - TAP test: fz_format_g15 must match snprintf ("%.15g").
    Each group is one test; random groups use a fixed-seed splitmix64.  */
 
-#include "../../engine/numfmt.h"
+#include "../../engine/io/numfmt.h"
 
 #include <float.h>
 #include <locale.h>

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error_util.h"
+#include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
 

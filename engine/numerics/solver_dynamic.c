@@ -20,8 +20,8 @@
 
 #include <flexzoo/solver.h>
 
-#include "cputime.h"
-#include "error_util.h"
+#include "util/cputime.h"
+#include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
 

@@ -22,6 +22,8 @@
 #define GRADE_EXPONENT 1.0
 #define GRADE_FLOOR 0.2
 #define GRADE_SAMPLES 4096
+/* Most C0 breaks (junctions) one beam may have. */
+#define MAX_BREAKS 32
 
 double fz_beam_thickness(const fz_beam *bm, double s0) {
   return bm->thickness ? bm->thickness(s0, bm->L, bm->params)
@@ -98,10 +100,10 @@ static int knots_graded(fz_beam *bm, const double *breaks, int nbreaks,
                         fz_error *err) {
   int n = bm->n, p = bm->p, nseg = nbreaks + 1;
   int simple = n - (p + 1) - nbreaks * p, spans = simple + nseg;
-  double *M = NULL, tmin = HUGE_VAL, mu[FZ_MAX_PARAMS + 1];
+  double *M = NULL, tmin = HUGE_VAL, mu[MAX_BREAKS + 1];
   int *cnt = NULL, k, i, pos;
 
-  if (nbreaks > FZ_MAX_PARAMS)
+  if (nbreaks > MAX_BREAKS)
     return fz_error_set(err, -1, "spline %s: too many junctions", bm->label);
   if (simple < 0)
     return fz_error_set(err, -1,

@@ -7,7 +7,7 @@
 #define FZ_BEAM_H
 
 #include <flexzoo/plugin.h>
-#include <flexzoo/scenario.h>
+#include <flexzoo/settings.h>
 
 /** Tabulated data of one quadrature point. */
 typedef struct fz_gauss_point {

@@ -1,0 +1,79 @@
+/**
+ * @file settings.h
+ * @brief The settings the numerics take: material, discretisation, drive,
+ * solver, body 2. Plain C structs, filled by the scenario parser or by a
+ * program that calls the engine directly; nothing here knows YAML.
+ *
+ * Units: mm, N, MPa, t/mm^3, s, deg (the angles of a drive).
+ */
+#ifndef FLEXZOO_SETTINGS_H
+#define FLEXZOO_SETTINGS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Material (MPa, -, t/mm^3). */
+typedef struct fz_material {
+  double E;  /**< Young's modulus, MPa, > 0 */
+  double nu; /**< Poisson's ratio, -, in (-1, 0.5) (recorded; the beam model
+                does not use it) */
+  double density; /**< t/mm^3, > 0 (dynamic mode only) */
+} fz_material;
+
+/** Knot placement. */
+enum fz_knots {
+  FZ_KNOTS_UNIFORM =
+      0, /**< clamped uniform knots, control points equally spaced (paper) */
+  FZ_KNOTS_GRADED =
+      1 /**< knots graded by the compliance, C1 breaks at junctions */
+};
+
+/** Discretisation of every beam of a case. */
+typedef struct fz_discretization {
+  int control_points; /**< per spline, > degree */
+  int degree;         /**< B-spline degree p, 2..10 */
+  int quadrature;     /**< Gauss points per knot span, 1..20 */
+  int knots;          /**< enum fz_knots */
+  int membrane_quadrature; /**< Gauss points per span for the axial strain
+                                term, 0: the same as quadrature (reduced
+                                integration against membrane locking) */
+} fz_discretization;
+
+/** Drive profiles. */
+enum fz_profile { FZ_PROFILE_RAMP = 0, FZ_PROFILE_SMOOTH = 1 };
+
+/** Prescribed rotation of body 2. */
+typedef struct fz_drive {
+  double from_deg, to_deg; /**< deg, from != to */
+  double duration;         /**< s, > 0 (dynamic mode) */
+  int profile;             /**< enum fz_profile */
+} fz_drive;
+
+/** Solver kinds. */
+enum fz_solver_kind { FZ_SOLVER_STATIC = 0, FZ_SOLVER_DYNAMIC = 1 };
+
+/** Solver settings. */
+typedef struct fz_solver_options {
+  int kind;            /**< enum fz_solver_kind */
+  double tolerance;    /**< relative Newton tolerance, in (0, 1e-2] */
+  int max_iterations;  /**< Newton iterations per step, >= 1 (default 25) */
+  double max_step_deg; /**< largest path step, deg, > 0 (default 5) */
+  double time_step;    /**< dynamic: time step, s (0: duration / 1000) */
+  double rho_inf;      /**< dynamic: generalized-alpha spectral radius at
+                            infinite frequency, [0, 1] (default 0.8) */
+} fz_solver_options;
+
+/** Rigid body 2 for the dynamic mode and the natural frequencies: a block
+ * of the material's density, width x height x section depth, centred on the
+ * body-2 frame origin (the paper's body 2: x from 150 to 250 mm). */
+typedef struct fz_body2 {
+  double width, height; /**< mm, >= 0 (default 100 x 100) */
+  double mass;          /**< t; < 0 (default): from density and size */
+  double inertia;       /**< t mm^2 about the frame origin; < 0: from size */
+} fz_body2;
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* FLEXZOO_SETTINGS_H */
