@@ -30,6 +30,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/version.c \
 	engine/registry.c \
 	engine/run.c \
+	engine/quantity.c \
 	engine/util/cputime.c engine/util/cputime.h \
 	engine/util/error_util.c engine/util/error_util.h \
 	engine/numerics/bspline.c engine/numerics/bspline.h \
@@ -58,6 +59,7 @@ flexzooinclude_HEADERS = \
 	engine/flexzoo/flexzoo.h \
 	engine/flexzoo/plugin.h \
 	engine/flexzoo/settings.h \
+	engine/flexzoo/quantity.h \
 	engine/flexzoo/scenario.h \
 	engine/flexzoo/registry.h \
 	engine/flexzoo/model.h \
@@ -119,15 +121,17 @@ EXTRA_DIST += tests/tap.sh
 TEST_LDADD = libflexzoo.la $(GSL_LIBS) $(LIBM)
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
-	tests/unit/t-numfmt \
+	tests/unit/t-numfmt tests/unit/t-quantity \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 tests_unit_t_numfmt_LDADD = $(TEST_LDADD)
+tests_unit_t_quantity_LDADD = $(TEST_LDADD)
 tests_unit_t_bspline_LDADD = $(TEST_LDADD)
 tests_unit_t_energy_fd_LDADD = $(TEST_LDADD)
 tests_exact_t_single_beam_SOURCES = tests/exact/t-single-beam.c tests/exact.c tests/exact.h
 tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
 tests_exact_t_cross_convergence_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/t-bspline tests/unit/t-energy-fd tests/unit/t-numfmt \
+	tests/unit/t-quantity \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 check_PROGRAMS += tests/exact/t-invariants tests/dynamic/t-dynamic \
 	tests/stress/t-stress
@@ -292,11 +296,13 @@ FUZZ_SANITIZE = -fsanitize=fuzzer,address,undefined \
 FUZZ_TARGET = tests/fuzz/fuzz-scenario-libfuzzer
 $(FUZZ_TARGET): $(srcdir)/tests/fuzz/fuzz_scenario.c \
 		$(srcdir)/engine/io/scenario.c $(srcdir)/engine/flexzoo/scenario.h \
+		$(srcdir)/engine/quantity.c $(srcdir)/engine/numerics/invariants.c \
 		$(srcdir)/engine/flexzoo/plugin.h
 	@$(MKDIR_P) tests/fuzz
-	$(FUZZ_CC) -g -O1 $(FUZZ_SANITIZE) -DFZ_LIBFUZZER -I$(srcdir)/engine \
+	$(FUZZ_CC) -g -O1 $(FUZZ_SANITIZE) -DFZ_LIBFUZZER -I. -I$(srcdir)/engine \
 	  $(YAML_CFLAGS) $(srcdir)/tests/fuzz/fuzz_scenario.c \
-	  $(srcdir)/engine/io/scenario.c $(YAML_LIBS) -lm -o $@
+	  $(srcdir)/engine/io/scenario.c $(srcdir)/engine/quantity.c \
+	  $(srcdir)/engine/numerics/invariants.c $(YAML_LIBS) -lm -o $@
 fuzz: $(FUZZ_TARGET)
 	rm -rf tests/fuzz/seeds
 	$(MKDIR_P) tests/fuzz/seeds tests/fuzz/work tests/fuzz/artifacts

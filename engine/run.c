@@ -6,21 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <flexzoo/invariants.h>
 #include <flexzoo/model.h>
 #include <flexzoo/run.h>
 
 #include "util/cputime.h"
 #include "util/error_util.h"
-
-int fz_quantities_order(unsigned q) {
-  if (q & FZ_Q_INFLECTION)
-    return 2;
-  if (q & (FZ_Q_STIFFNESS | FZ_Q_FIXED_CENTRODE | FZ_Q_MOVING_CENTRODE |
-           FZ_Q_ICR_DISTANCE))
-    return 1;
-  return 0;
-}
 
 int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
                    double *values, fz_error *err) {
@@ -58,14 +48,14 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
 
 typedef struct collect {
   fz_run_result *res;
-  const double *pivot;
+  unsigned quantities;
+  double pivot[2];
 } collect;
 
 static int on_point(const fz_path_point *pt, void *ctx) {
   collect *c = ctx;
   fz_run_result *r = c->res;
   fz_sample *s;
-  fz_invariants inv;
   if (r->dynamic && pt->order < r->order) {
     ++r->omitted; /* body 2 at rest: the invariants need a drive rate */
     return 0;
@@ -79,44 +69,30 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     r->capacity = cap;
   }
   s = &r->samples[r->nsamples++];
-  fz_invariants_compute(pt, c->pivot, &inv);
   s->theta_deg = pt->theta * (180.0 / M_PI);
-  s->torque = pt->torque;
-  s->stiffness = pt->order >= 1 ? pt->dtorque : NAN;
-  memcpy(s->c1, inv.c1, sizeof s->c1);
-  memcpy(s->c2, inv.c2, sizeof s->c2);
-  s->icr_distance = inv.icr_distance;
-  s->inflection_diameter = inv.inflection_diameter;
-  memcpy(s->inflection_centre, inv.inflection_centre,
-         sizeof s->inflection_centre);
-  s->ref[0] = pt->z[0];
-  s->ref[1] = pt->z[1];
   s->time = pt->time;
-  for (int k = 0; k < 3; ++k)
-    s->freq[k] = k < pt->nfreq ? pt->freq[k] : NAN;
   s->iterations = pt->iterations;
   s->residual = pt->residual;
+  for (size_t i = 0; i < FZ_SAMPLE_MAX; ++i)
+    s->v[i] = NAN;
+  for (size_t i = 0; i < fz_quantity_count(); ++i) {
+    const fz_quantity_info *q = fz_quantity_get(i);
+    if (c->quantities & q->bit)
+      q->fill(pt, c->pivot, s->v + fz_quantity_slot(q));
+  }
   return 0;
 }
 
 int fz_case_check_solver(const fz_case *c, const char *file, fz_error *err) {
   const fz_mark at = c->solver_kind_mark.line ? c->solver_kind_mark : c->mark;
-  if (c->solver.kind != FZ_SOLVER_DYNAMIC)
-    return 0;
-  if (c->output.quantities & FZ_Q_STIFFNESS)
-    return fz_error_set(err, -1,
-                        "%s:%u:%u: case '%s': stiffness is a quasi-static "
-                        "quantity (dT/dtheta along the equilibrium path); "
-                        "drop it from output.quantities or use solver: "
-                        "{kind: static}",
-                        file, at.line, at.col, c->name);
-  if (c->output.quantities & FZ_Q_FREQUENCIES)
-    return fz_error_set(err, -1,
-                        "%s:%u:%u: case '%s': natural frequencies are those "
-                        "of the system linearised about quasi-static "
-                        "equilibria; ask for them with solver: {kind: static}",
-                        file, at.line, at.col, c->name);
-  if (c->drive.from_deg != 0.0)
+  for (size_t i = 0; i < fz_quantity_count(); ++i) {
+    const fz_quantity_info *q = fz_quantity_get(i);
+    if ((c->output.quantities & q->bit) &&
+        !(q->solvers & (1u << c->solver.kind)))
+      return fz_error_set(err, -1, "%s:%u:%u: case '%s': %s", file, at.line,
+                          at.col, c->name, q->why_not);
+  }
+  if (c->solver.kind == FZ_SOLVER_DYNAMIC && c->drive.from_deg != 0.0)
     return fz_error_set(err, -1,
                         "%s:%u:%u: case '%s': the dynamic solver starts at "
                         "rest from the reference configuration, so drive.from "
@@ -160,7 +136,7 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   /* Mass matrices exist only where they are needed. */
   if (m &&
       (c->solver.kind == FZ_SOLVER_DYNAMIC ||
-       (c->output.quantities & FZ_Q_FREQUENCIES)) &&
+       fz_quantities_need_modes(c->output.quantities)) &&
       fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
     fz_model_free(m);
     m = NULL;
@@ -182,14 +158,15 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
                   fz_run_result *res, fz_error *err) {
   const int flags =
       res->order |
-      ((c->output.quantities & FZ_Q_FREQUENCIES) ? FZ_PATH_FREQUENCIES : 0);
-  double pivot[2], t0;
+      (fz_quantities_need_modes(c->output.quantities) ? FZ_PATH_FREQUENCIES
+                                                       : 0);
+  double t0;
   collect col;
   int rc;
 
-  fz_model_pivot(m, pivot);
+  fz_model_pivot(m, col.pivot);
   col.res = res;
-  col.pivot = pivot;
+  col.quantities = c->output.quantities;
   t0 = fz_cputime();
   if (res->dynamic)
     rc = fz_dynamic_run(m, &c->solver, &c->drive, c->output.every_deg, flags,

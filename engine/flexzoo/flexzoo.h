@@ -12,9 +12,11 @@
 #include <flexzoo/model.h>
 #include <flexzoo/plot.h>
 #include <flexzoo/plugin.h>
+#include <flexzoo/quantity.h>
 #include <flexzoo/registry.h>
 #include <flexzoo/run.h>
 #include <flexzoo/scenario.h>
+#include <flexzoo/settings.h>
 #include <flexzoo/solver.h>
 
 #ifdef __cplusplus

@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include <flexzoo/model.h>
+#include <flexzoo/quantity.h>
 #include <flexzoo/registry.h>
 #include <flexzoo/scenario.h>
 #include <flexzoo/solver.h>
@@ -16,20 +17,14 @@
 extern "C" {
 #endif
 
-/** One output row; quantities not computed are NaN. */
+/** One output row: the path coordinates, and the values of every
+ * quantity of the table at fz_quantity_slot() (NaN where not computed). */
 typedef struct fz_sample {
-  double theta_deg;            /**< deg */
-  double torque;               /**< N mm */
-  double stiffness;            /**< N mm / rad */
-  double c1[2], c2[2];         /**< mm */
-  double icr_distance;         /**< mm */
-  double inflection_diameter;  /**< mm */
-  double inflection_centre[2]; /**< mm */
-  double ref[2];               /**< body-2 reference point, mm */
-  double freq[3];              /**< lowest natural frequencies, Hz */
-  double time;                 /**< s (dynamic mode) */
+  double theta_deg; /**< deg */
+  double time;      /**< s (dynamic mode) */
   int iterations;
   double residual;
+  double v[FZ_SAMPLE_MAX];
 } fz_sample;
 
 /** Everything a case run produced. */
@@ -49,9 +44,6 @@ typedef struct fz_run_result {
                                   (no invariants there), left out */
   double energy[3];          /**< dynamic: drive work, elastic, kinetic, N mm */
 } fz_run_result;
-
-/** Derivative order the requested quantities need (0, 1 or 2). */
-int fz_quantities_order(unsigned quantities);
 
 /**
  * Parameter values of case @p c for hinge type @p t, in table order;

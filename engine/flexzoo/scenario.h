@@ -11,6 +11,7 @@
 #define FLEXZOO_SCENARIO_H
 
 #include <flexzoo/plugin.h>
+#include <flexzoo/quantity.h>
 #include <flexzoo/settings.h>
 
 #ifdef __cplusplus
@@ -27,28 +28,13 @@ typedef struct fz_mark {
   unsigned line, col;
 } fz_mark;
 
-/** Output quantities (bit mask; CSV columns follow DESIGN.md §4 order). */
-enum fz_quantity {
-  FZ_Q_TORQUE = 1u << 0,          /**< torque_Nmm */
-  FZ_Q_STIFFNESS = 1u << 1,       /**< stiffness_Nmm_per_rad */
-  FZ_Q_FIXED_CENTRODE = 1u << 2,  /**< c1x_mm, c1y_mm */
-  FZ_Q_MOVING_CENTRODE = 1u << 3, /**< c2x_mm, c2y_mm */
-  FZ_Q_ICR_DISTANCE = 1u << 4,    /**< icr_distance_mm */
-  FZ_Q_INFLECTION =
-      1u
-      << 5, /**< inflection_diameter_mm, inflection_cx_mm, inflection_cy_mm */
-  FZ_Q_REFERENCE_POINT = 1u
-                         << 6, /**< refx_mm, refy_mm: body-2 reference point */
-  FZ_Q_FREQUENCIES = 1u << 7   /**< lowest natural frequencies, Hz */
-};
-
 /** Output formats (bit mask). */
 enum fz_format { FZ_FMT_CSV = 1u << 0, FZ_FMT_JSON = 1u << 1 };
 
 /** What to write. */
 typedef struct fz_output {
   double every_deg;    /**< deg between output rows, > 0 */
-  unsigned quantities; /**< enum fz_quantity mask, non-empty */
+  unsigned quantities; /**< enum fz_quantity mask (flexzoo/quantity.h), non-empty */
   unsigned formats;    /**< enum fz_format mask, non-empty */
   int plots;           /**< 0/1 */
 } fz_output;
@@ -103,9 +89,6 @@ fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
 
 /** Free a scenario (NULL is fine). */
 void fz_scenario_free(fz_scenario *s);
-
-/** Canonical key of a quantity bit ("torque", ...), NULL if unknown. */
-const char *fz_quantity_name(unsigned bit);
 
 #ifdef __cplusplus
 }

@@ -34,72 +34,58 @@ FILE *fz_output_open(const char *path) {
   return f;
 }
 
-/* The time column is there in dynamic mode only. */
-#define COL_DYNAMIC (1u << 30)
+/* The columns of a case's rows, in order: theta_deg, the requested
+ * quantities' columns in table order, and time_s in dynamic mode. */
+typedef struct columns {
+  size_t n;
+  const char *name[FZ_SAMPLE_MAX + 2];
+  int slot[FZ_SAMPLE_MAX + 2]; /* into fz_sample.v; -1 theta, -2 time */
+} columns;
 
-/* A column: its name, the quantity that asks for it, and its value. */
-typedef struct column {
-  const char *name;
-  unsigned quantity;
-  size_t offset; /* of the double in fz_sample */
-} column;
-
-#define COL(n, q, f)                                                           \
-  { n, q, offsetof(fz_sample, f) }
-static const column columns[] = {
-    COL("theta_deg", 0, theta_deg),
-    COL("torque_Nmm", FZ_Q_TORQUE, torque),
-    COL("stiffness_Nmm_per_rad", FZ_Q_STIFFNESS, stiffness),
-    COL("c1x_mm", FZ_Q_FIXED_CENTRODE, c1[0]),
-    COL("c1y_mm", FZ_Q_FIXED_CENTRODE, c1[1]),
-    COL("c2x_mm", FZ_Q_MOVING_CENTRODE, c2[0]),
-    COL("c2y_mm", FZ_Q_MOVING_CENTRODE, c2[1]),
-    COL("icr_distance_mm", FZ_Q_ICR_DISTANCE, icr_distance),
-    COL("inflection_diameter_mm", FZ_Q_INFLECTION, inflection_diameter),
-    COL("inflection_cx_mm", FZ_Q_INFLECTION, inflection_centre[0]),
-    COL("inflection_cy_mm", FZ_Q_INFLECTION, inflection_centre[1]),
-    COL("refx_mm", FZ_Q_REFERENCE_POINT, ref[0]),
-    COL("refy_mm", FZ_Q_REFERENCE_POINT, ref[1]),
-    COL("f1_Hz", FZ_Q_FREQUENCIES, freq[0]),
-    COL("f2_Hz", FZ_Q_FREQUENCIES, freq[1]),
-    COL("f3_Hz", FZ_Q_FREQUENCIES, freq[2]),
-    COL("time_s", COL_DYNAMIC, time),
-};
-#undef COL
-#define NCOLS (sizeof columns / sizeof columns[0])
-
-static int wanted(const column *c, unsigned q) {
-  return c->quantity == 0 || (c->quantity & q);
+static void columns_of(const fz_case *c, const fz_run_result *res,
+                       columns *cols) {
+  cols->n = 0;
+  cols->name[cols->n] = "theta_deg";
+  cols->slot[cols->n++] = -1;
+  for (size_t i = 0; i < fz_quantity_count(); ++i) {
+    const fz_quantity_info *q = fz_quantity_get(i);
+    if (!(c->output.quantities & q->bit))
+      continue;
+    for (int k = 0; k < q->ncolumns; ++k) {
+      cols->name[cols->n] = q->columns[k];
+      cols->slot[cols->n++] = (int)(fz_quantity_slot(q) + (size_t)k);
+    }
+  }
+  if (res->dynamic) {
+    cols->name[cols->n] = "time_s";
+    cols->slot[cols->n++] = -2;
+  }
 }
 
-static double value(const fz_sample *s, const column *c) {
-  return *(const double *)((const char *)s + c->offset);
+static double value(const fz_sample *s, int slot) {
+  return slot == -1 ? s->theta_deg : slot == -2 ? s->time : s->v[slot];
 }
 
 int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res) {
-  const unsigned q = c->output.quantities | (res->dynamic ? COL_DYNAMIC : 0);
+  columns cols;
   size_t i, k;
-  int first = 1;
-  for (k = 0; k < NCOLS; ++k)
-    if (wanted(&columns[k], q)) {
-      fprintf(f, "%s%s", first ? "" : ",", columns[k].name);
-      first = 0;
-    }
+  columns_of(c, res, &cols);
+  for (k = 0; k < cols.n; ++k)
+    fprintf(f, "%s%s", k ? "," : "", cols.name[k]);
   fputc('\n', f);
   for (i = 0; i < res->nsamples; ++i) {
     /* A row is formatted into a buffer and written at once; the numbers
      * by fz_format_g15, %.15g exactly but ten times faster than printf
      * (formatting was a tenth of a whole paper-settings run). */
-    char row[NCOLS * 32 + 1], *p = row;
-    for (k = 0; k < NCOLS; ++k)
-      if (wanted(&columns[k], q)) {
-        const double v = value(&res->samples[i], &columns[k]);
-        if (!isfinite(v))
-          return -1; /* never write a number that was not computed */
-        if (p != row)
-          *p++ = ',';
-        p += fz_format_g15(v, p);
-      }
+    char row[(FZ_SAMPLE_MAX + 2) * 32 + 1], *p = row;
+    for (k = 0; k < cols.n; ++k) {
+      const double v = value(&res->samples[i], cols.slot[k]);
+      if (!isfinite(v))
+        return -1; /* never write a number that was not computed */
+      if (p != row)
+        *p++ = ',';
+      p += fz_format_g15(v, p);
+    }
     *p++ = '\n';
     fwrite(row, 1, (size_t)(p - row), f);
   }
@@ -129,12 +115,7 @@ static void json_num(FILE *f, double v) {
 }
 
 int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
-  const unsigned qcols =
-      c->output.quantities | (res->dynamic ? COL_DYNAMIC : 0);
-  static const char *qnames[] = {
-      "torque",       "stiffness",  "fixed_centrode",  "moving_centrode",
-      "icr_distance", "inflection", "reference_point", "frequencies"};
-  const unsigned q = c->output.quantities;
+  columns cols;
   size_t i, k;
   int first;
 
@@ -179,9 +160,9 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
       c->body2.mass, c->body2.inertia, c->output.every_deg);
   fputs("  \"computed\": {\"quantities\": [", f);
   first = 1;
-  for (k = 0; k < sizeof qnames / sizeof qnames[0]; ++k)
-    if (q & (1u << k)) {
-      fprintf(f, "%s\"%s\"", first ? "" : ", ", qnames[k]);
+  for (k = 0; k < fz_quantity_count(); ++k)
+    if (c->output.quantities & fz_quantity_get(k)->bit) {
+      fprintf(f, "%s\"%s\"", first ? "" : ", ", fz_quantity_get(k)->word);
       first = 0;
     }
   fprintf(f, "], \"path_derivative_order\": %d},\n", res->order);
@@ -218,23 +199,17 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
     fputs("}", f);
   }
   if (c->output.formats & FZ_FMT_JSON) {
+    columns_of(c, res, &cols);
     fputs(",\n  \"columns\": [", f);
-    first = 1;
-    for (k = 0; k < NCOLS; ++k)
-      if (wanted(&columns[k], qcols)) {
-        fprintf(f, "%s\"%s\"", first ? "" : ", ", columns[k].name);
-        first = 0;
-      }
+    for (k = 0; k < cols.n; ++k)
+      fprintf(f, "%s\"%s\"", k ? ", " : "", cols.name[k]);
     fputs("],\n  \"rows\": [", f);
     for (i = 0; i < res->nsamples; ++i) {
       fputs(i ? ",\n    [" : "\n    [", f);
-      first = 1;
-      for (k = 0; k < NCOLS; ++k)
-        if (wanted(&columns[k], qcols)) {
-          fputs(first ? "" : ", ", f);
-          json_num(f, value(&res->samples[i], &columns[k]));
-          first = 0;
-        }
+      for (k = 0; k < cols.n; ++k) {
+        fputs(k ? ", " : "", f);
+        json_num(f, value(&res->samples[i], cols.slot[k]));
+      }
       fputc(']', f);
     }
     fputs("\n  ]", f);

@@ -34,8 +34,7 @@ typedef struct plotted {
 } plotted;
 
 typedef struct figure {
-  const char *name;
-  unsigned needs;    /* drawn if a case has any of these quantities */
+  const char *name; /* drawn for a case with a quantity that lists it */
   const char *about; /* the header comment, "# " lines */
   int width, height; /* pixels of the PNG (SVG: the same in points) */
   void (*body)(FILE *f, const struct figure *fig, const plotted *p, size_t n);
@@ -210,9 +209,10 @@ static void fig3_detail(FILE *f, const figure *fig, const plotted *p,
   centrode_plot(f, p, n);
 }
 
-/* A quantity versus the rotation, one curve per case that has it. */
-static void versus_theta(FILE *f, const plotted *p, size_t n, unsigned q,
-                         const char *column) {
+/* A quantity's first column versus the rotation, one curve per case that
+ * has it. */
+static void versus_theta(FILE *f, const plotted *p, size_t n, unsigned q) {
+  const char *column = fz_quantity_by_bit(q)->columns[0];
   int first = 1;
   for (size_t i = 0; i < n; ++i)
     if (has(&p[i], q)) {
@@ -232,7 +232,7 @@ static void fig4_icr(FILE *f, const figure *fig, const plotted *p, size_t n) {
         "set xlabel \"relative rotation θ (deg)\"\n"
         "set ylabel \"Δ = |c_1 − (100, 0)| (mm)\"\n\n",
         f);
-  versus_theta(f, p, n, FZ_Q_ICR_DISTANCE, "icr_distance_mm");
+  versus_theta(f, p, n, FZ_Q_ICR_DISTANCE);
 }
 
 static void fig5_delta(FILE *f, const figure *fig, const plotted *p, size_t n) {
@@ -242,7 +242,7 @@ static void fig5_delta(FILE *f, const figure *fig, const plotted *p, size_t n) {
         "set ylabel \"δ (mm)\"\n"
         "set yrange [0:*]\n\n",
         f);
-  versus_theta(f, p, n, FZ_Q_INFLECTION, "inflection_diameter_mm");
+  versus_theta(f, p, n, FZ_Q_INFLECTION);
 }
 
 /* The circles are drawn parametrically: gnuplot's autoscaling of "with
@@ -370,11 +370,11 @@ static void fig8_stiffness(FILE *f, const figure *fig, const plotted *p,
         "set xlabel \"relative rotation θ (deg)\"\n"
         "set ylabel \"k (N mm/rad)\"\n\n",
         f);
-  versus_theta(f, p, n, FZ_Q_STIFFNESS, "stiffness_Nmm_per_rad");
+  versus_theta(f, p, n, FZ_Q_STIFFNESS);
 }
 
 static const figure figures[] = {
-    {"fig3-centrodes", FZ_Q_FIXED_CENTRODE | FZ_Q_MOVING_CENTRODE,
+    {"fig3-centrodes",
      "# Paper Fig. 3 (above): fixed centrodes c1 (solid) and moving "
      "centrodes c2\n"
      "# (dashed) of every case, overall view with the bodies' edges at\n"
@@ -382,22 +382,22 @@ static const figure figures[] = {
      "its\n"
      "# initial position.\n",
      900, 560, fig3_overall},
-    {"fig3-centrodes-detail", FZ_Q_FIXED_CENTRODE | FZ_Q_MOVING_CENTRODE,
+    {"fig3-centrodes-detail",
      "# Paper Fig. 3 (below): fixed centrodes c1 (solid) and moving "
      "centrodes c2\n"
      "# (dashed) of every case, zoomed on the centrodes, equal scales.\n",
      750, 800, fig3_detail},
-    {"fig4-icr-distance", FZ_Q_ICR_DISTANCE,
+    {"fig4-icr-distance",
      "# Paper Fig. 4: distance Δ = |c1 − (100, 0)| of the instantaneous "
      "centre of\n"
      "# rotation from the ideal pivot, versus the rotation θ.\n",
      900, 600, fig4_icr},
-    {"fig5-inflection-diameter", FZ_Q_INFLECTION,
+    {"fig5-inflection-diameter",
      "# Paper Fig. 5: diameter δ of the inflection circle versus the "
      "rotation θ\n"
      "# (exact path derivatives, hence no start-up spikes).\n",
      900, 600, fig5_delta},
-    {"fig6-inflection-circles", FZ_Q_INFLECTION,
+    {"fig6-inflection-circles",
      "# Paper Fig. 6: the inflection circle of every case at the first row "
      "(θ = 0\n"
      "# for the paper's drive): centre (inflection_cx, inflection_cy), "
@@ -405,12 +405,12 @@ static const figure figures[] = {
      "# it passes through the instantaneous centre c1 (dot). Equal "
      "scales.\n",
      900, 650, fig6_circles},
-    {"fig7-torque-normalised", FZ_Q_TORQUE,
+    {"fig7-torque-normalised",
      "# Paper Fig. 7: reaction torque T of the drive of every case, divided "
      "by its\n"
      "# value at the last row, versus the rotation θ.\n",
      900, 600, fig7_torque},
-    {"fig8-stiffness", FZ_Q_STIFFNESS,
+    {"fig8-stiffness",
      "# Paper Fig. 8: equivalent stiffness k = dT/dθ versus the rotation θ "
      "(exact\n"
      "# path derivative of the torque, not finite differences).\n",
@@ -441,7 +441,7 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
   put_comment_text(f, s->file ? s->file : "(scenario)");
   fputs(".\n# Data, one curve per case:", f);
   for (size_t i = 0; i < n; ++i) {
-    if (!(p[i].c->output.quantities & fig->needs))
+    if (!fz_quantities_drawn_in(p[i].c->output.quantities, fig->name))
       continue;
     if (col + strlen(p[i].c->name) + 8 > 79) {
       fputs("\n#  ", f);
@@ -571,7 +571,7 @@ int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
     size_t m = 0;
     FILE *f;
     for (size_t i = 0; i < n; ++i)
-      m += (p[i].c->output.quantities & fig->needs) != 0;
+      m += fz_quantities_drawn_in(p[i].c->output.quantities, fig->name);
     /* Pictures of an earlier run would show old data: drop them, and the
      * script too if this run cannot draw the figure. */
     if (remove_output(dir, fig->name, "svg", err) < 0 ||

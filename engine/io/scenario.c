@@ -585,10 +585,6 @@ typedef struct sectdef {
 static const char *const knots_words[] = {"uniform", "graded", NULL};
 static const char *const profile_words[] = {"ramp", "smooth", NULL};
 static const char *const kind_words[] = {"static", "dynamic", NULL};
-static const char *const quantity_words[] = {
-    "torque",          "stiffness",    "fixed_centrode",
-    "moving_centrode", "icr_distance", "inflection",
-    "reference_point", "frequencies",  NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
 
 #define OFF(m) offsetof(fz_case, m)
@@ -654,7 +650,7 @@ static const char *const body2_names[] = {"width", "height", "mass",
 static const keydef output_keys[] = {
     {"every", K_REAL, OFF(output.every_deg), R_POS, 0, 0, NULL, NULL},
     {"quantities", K_LIST, OFF(output.quantities), R_NONE, 0, 0, "quantity",
-     quantity_words},
+     NULL}, /* the words of the quantity table */
     {"formats", K_LIST, OFF(output.formats), R_NONE, 0, 0, "format",
      format_words},
     {"plots", K_BOOL, OFF(output.plots), R_NONE, 0, 0, NULL, NULL},
@@ -838,7 +834,16 @@ static int apply_value(ctx *c, const keydef *kd, const node *v,
   }
   case K_LIST: {
     unsigned m = 0;
-    if (apply_list(c, kd, v, what, &m) < 0)
+    keydef list = *kd;
+    const char *qwords[FZ_SAMPLE_MAX + 1];
+    if (!kd->words) { /* output.quantities: the table's words, in order */
+      size_t k = 0;
+      for (; k < fz_quantity_count() && k < FZ_SAMPLE_MAX; ++k)
+        qwords[k] = fz_quantity_get(k)->word;
+      qwords[k] = NULL;
+      list.words = qwords;
+    }
+    if (apply_list(c, &list, v, what, &m) < 0)
       return -1;
     memcpy(base, &m, sizeof m);
     return 0;
@@ -1188,19 +1193,11 @@ void fz_case_defaults(fz_case *c) {
   c->body2.mass = -1.0;
   c->body2.inertia = -1.0;
   c->output.every_deg = 1.0;
-  c->output.quantities = FZ_Q_TORQUE | FZ_Q_STIFFNESS | FZ_Q_FIXED_CENTRODE |
-                         FZ_Q_MOVING_CENTRODE | FZ_Q_ICR_DISTANCE |
-                         FZ_Q_INFLECTION;
+  c->output.quantities = fz_quantities_default();
   c->output.formats = FZ_FMT_CSV;
   c->output.plots = 1;
 }
 
-const char *fz_quantity_name(unsigned bit) {
-  for (int i = 0; quantity_words[i]; ++i)
-    if (bit == 1u << i)
-      return quantity_words[i];
-  return NULL;
-}
 
 void fz_scenario_free(fz_scenario *s) {
   if (!s)
