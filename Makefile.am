@@ -40,6 +40,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/numerics/model.c engine/numerics/model_internal.h \
 	engine/numerics/model_check.c \
 	engine/numerics/kkt.c engine/numerics/kkt.h \
+	engine/numerics/path.c engine/numerics/path.h \
 	engine/numerics/solver_static.c \
 	engine/numerics/solver_dynamic.c \
 	engine/numerics/modal.c \

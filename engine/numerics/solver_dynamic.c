@@ -24,6 +24,7 @@
 #include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
+#include "path.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -205,53 +206,37 @@ static int advance(dyn *w, double t, double h, int depth, fz_error *err) {
   return advance(w, t + 0.5 * h, 0.5 * h, depth + 1, err);
 }
 
-/* Output point from the current state at time t. */
+/* Output point from the current state at time t: the derivatives along the
+ * path from the velocities and accelerations, X' = Xdot / thdot and
+ * X'' = (Xddot - X' thddot) / thdot^2 (so th' = 1, th'' = 0), where body 2
+ * turns (DESIGN.md §3). */
 static int emit(dyn *w, double t, double target, int order, fz_path_fn fn,
                 void *ctx, fz_error *err) {
-  const fz_model *m = w->m;
-  const size_t b = m->body_off;
-  const double th = w->x[b + 2], c = cos(th), s = sin(th);
-  const double rx = m->ref_body[0], ry = m->ref_body[1];
-  const double R0[2] = {c * rx - s * ry, s * rx + c * ry};
-  const double R1[2] = {-s * rx - c * ry, c * rx - s * ry};
+  const size_t b = w->m->body_off;
   const double w1 = w->v[b + 2], w2 = w->qdd[b + 2];
-  /* below this drive rate (rad/s) z' = ż/θ̇ is round-off divided by zero */
+  /* below this drive rate (rad/s) z' = zdot/thdot is round-off divided by
+   * zero */
   const double rate =
       fabs(w->drive->to_deg - w->drive->from_deg) * DEG / w->drive->duration;
-  double dr[3];
+  double dr[3], d1[3] = {0, 0, 0}, d2[3] = {0, 0, 0};
   fz_path_point pt;
-  memset(&pt, 0, sizeof pt);
-  pt.theta = target; /* the body's angle, to the constraint tolerance */
-  pt.time = t;
-  pt.torque = w->x[w->ndof + w->drive_row];
-  fz_model_reference_point(m, w->x, pt.z);
-  fz_model_frame_origin(m, w->x, pt.origin);
-  pt.q = w->x;
-  pt.lambda = w->x + w->ndof;
-  pt.residual = w->last_update;
-  pt.order = 0;
-  /* z' = ż / θ̇ and z'' = (z̈ − z' θ̈) / θ̇²: only where body 2 turns. */
   drive_at(w->drive, t, dr);
-  if ((order & 3) >= 1 && fabs(dr[1]) > 1e-6 * rate && w1 != 0.0) {
-    const double zd[2] = {w->v[b] + w1 * R1[0], w->v[b + 1] + w1 * R1[1]};
-    const double zdd[2] = {w->qdd[b] + w2 * R1[0] - w1 * w1 * R0[0],
-                           w->qdd[b + 1] + w2 * R1[1] - w1 * w1 * R0[1]};
-    pt.dz[0] = zd[0] / w1;
-    pt.dz[1] = zd[1] / w1;
-    pt.order = 1;
-    if ((order & 3) >= 2) {
-      pt.d2z[0] = (zdd[0] - pt.dz[0] * w2) / (w1 * w1);
-      pt.d2z[1] = (zdd[1] - pt.dz[1] * w2) / (w1 * w1);
-      pt.order = 2;
-    }
+  order &= 3;
+  if (order >= 1 && fabs(dr[1]) > 1e-6 * rate && w1 != 0.0) {
+    d1[0] = w->v[b] / w1;
+    d1[1] = w->v[b + 1] / w1;
+    d1[2] = 1.0;
+    d2[0] = (w->qdd[b] - d1[0] * w2) / (w1 * w1);
+    d2[1] = (w->qdd[b + 1] - d1[1] * w2) / (w1 * w1);
+  } else {
+    order = 0;
   }
-  if (!isfinite(pt.torque) || !isfinite(pt.z[0]) || !isfinite(pt.z[1]) ||
-      !isfinite(pt.dz[0]) || !isfinite(pt.dz[1]) || !isfinite(pt.d2z[0]) ||
-      !isfinite(pt.d2z[1]))
-    return fz_error_set(err, -1, "non-finite result at t = %.6g s", t);
-  if (fn && fn(&pt, ctx) != 0)
-    return fz_error_set(err, -1, "stopped by the output at t = %.6g s", t);
-  return 0;
+  /* theta is the body's angle, to the constraint tolerance; no stiffness
+   * in dynamic mode */
+  fz_path_point_set(w->m, w->x, target, order, d1, 0.0, d2, &pt);
+  pt.time = t;
+  pt.residual = w->last_update;
+  return fz_path_point_emit(&pt, fn, ctx, err);
 }
 
 int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,

@@ -15,6 +15,7 @@
 #include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
+#include "path.h"
 
 #define DEG (M_PI / 180.0)
 #define MIN_STEP (1e-9 * DEG)
@@ -485,35 +486,14 @@ static const char *cause(int status) {
 
 static void fill_point(walk *w, double theta, int order, int iters, double res,
                        fz_path_point *pt) {
-  const fz_model *m = w->m;
-  const double *t = w->dtan;
-  const size_t b = m->body_off;
-  memset(pt, 0, sizeof *pt);
-  pt->theta = theta;
-  pt->torque = w->x[w->ndof + w->drive_row];
-  fz_model_reference_point(m, w->x, pt->z);
-  fz_model_frame_origin(m, w->x, pt->origin);
+  const size_t b = w->m->body_off;
+  const double *t = w->dtan, *a = w->acc;
+  const double d1[3] = {t[b], t[b + 1], t[b + 2]};
+  const double d2[3] = {a[b], a[b + 1], a[b + 2]};
+  fz_path_point_set(w->m, w->x, theta, order, d1, t[w->ndof + w->drive_row],
+                    d2, pt);
   pt->iterations = iters;
   pt->residual = res;
-  pt->q = w->x;
-  pt->lambda = w->x + w->ndof;
-  pt->order = order > 2 ? 2 : order;
-  if (order >= 1) {
-    /* z = X + R(th2) r: z' = X' + th2' R' r, z'' = X'' + th2'' R' r
-     * + th2'^2 R'' r with R' r = (-s rx - c ry, c rx - s ry), R'' = -R. */
-    const double th = w->x[b + 2], c = cos(th), s = sin(th);
-    const double rx = m->ref_body[0], ry = m->ref_body[1];
-    const double R1[2] = {-s * rx - c * ry, c * rx - s * ry};
-    const double R0[2] = {c * rx - s * ry, s * rx + c * ry};
-    pt->dtorque = t[w->ndof + w->drive_row];
-    pt->dz[0] = t[b] + t[b + 2] * R1[0];
-    pt->dz[1] = t[b + 1] + t[b + 2] * R1[1];
-    if (order >= 2) {
-      const double *a = w->acc, w2 = t[b + 2] * t[b + 2];
-      pt->d2z[0] = a[b] + a[b + 2] * R1[0] - w2 * R0[0];
-      pt->d2z[1] = a[b + 1] + a[b + 2] * R1[1] - w2 * R0[1];
-    }
-  }
 }
 
 /* Step along the path from *theta to exactly target, adapting *h. */
@@ -674,16 +654,7 @@ static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
   }
   if (res > w->st->max_residual)
     w->st->max_residual = res;
-  if (!isfinite(pt.torque) || !isfinite(pt.z[0]) || !isfinite(pt.z[1]) ||
-      !isfinite(pt.dtorque) || !isfinite(pt.dz[0]) || !isfinite(pt.dz[1]) ||
-      !isfinite(pt.d2z[0]) || !isfinite(pt.d2z[1]))
-    return fz_error_set(err, -1,
-                        "non-finite result at theta = %.6g deg (residual %.3g)",
-                        theta / DEG, res);
-  if (fn && fn(&pt, ctx) != 0)
-    return fz_error_set(err, -1, "stopped by the output at theta = %.6g deg",
-                        theta / DEG);
-  return 0;
+  return fz_path_point_emit(&pt, fn, ctx, err);
 }
 
 int fz_static_run(fz_model *m, const fz_solver_options *opt,
