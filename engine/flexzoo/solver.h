@@ -58,6 +58,7 @@ typedef struct fz_solver_stats {
   double time_assembly; /**< s (wall clock) in assembly */
   double time_linear;   /**< s (wall clock) in factorisation and solves */
   double time_derivs;   /**< s (wall clock) in path derivatives */
+  size_t bandwidth;     /**< half bandwidth of the ordered KKT matrix */
 } fz_solver_stats;
 
 /**

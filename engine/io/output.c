@@ -166,8 +166,10 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
       first = 0;
     }
   fprintf(f, "], \"path_derivative_order\": %d},\n", res->order);
-  fprintf(f, "  \"model\": {\"dofs\": %zu, \"constraints\": %zu},\n", res->ndof,
-          res->nconstraints);
+  fprintf(f,
+          "  \"model\": {\"dofs\": %zu, \"constraints\": %zu, "
+          "\"kkt_half_bandwidth\": %zu},\n",
+          res->ndof, res->nconstraints, res->stats.bandwidth);
   fprintf(f,
           "  \"solver\": {\"steps\": %ld, \"rejected_steps\": %ld, "
           "\"newton_iterations\": %ld, \"factorizations\": %ld, "

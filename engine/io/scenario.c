@@ -602,7 +602,7 @@ static const keydef section_keys[] = {
 static const char *const section_names[] = {"depth", NULL};
 
 static const keydef disc_keys[] = {
-    {"control_points", K_INT, OFF(disc.control_points), R_CLOSED, 3, 1000, NULL,
+    {"control_points", K_INT, OFF(disc.control_points), R_CLOSED, 3, 10000, NULL,
      NULL},
     {"degree", K_INT, OFF(disc.degree), R_CLOSED, 2, 10, NULL, NULL},
     {"quadrature", K_INT, OFF(disc.quadrature), R_CLOSED, 1, 20, NULL, NULL},

@@ -442,8 +442,8 @@ void fz_beam_gradient_add(const fz_beam *bm, const double *P, double *gout) {
   }
 }
 
-void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
-                         size_t ld, size_t off, double *gout) {
+void fz_beam_hessian_add(const fz_beam *bm, const double *P,
+                         const fz_mat_ref *H, size_t off, double *gout) {
   const int p = bm->p;
   for (int g0 = 0; g0 < bm->ngauss;) {
     const int g1 = span_end(bm, g0), n = g1 - g0;
@@ -453,7 +453,15 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
      * rows (a, 2+a) and columns (c, 2+c). H_ac u_l first, once per l and
      * point; symmetric: the upper blocks are computed and mirrored. */
     double G[SPAN_CHUNK][4], v[SPAN_CHUNK][FZ_BSPLINE_MAX_DEGREE + 1][8];
-    double *H0 = H + (off + 2 * bm->gp[g0].first) * (ld + 1);
+    /* Where the span's rows and columns go (the matrix's index maps, once
+     * per span). */
+    size_t ri[2 * (FZ_BSPLINE_MAX_DEGREE + 1)], ci[2 * (FZ_BSPLINE_MAX_DEGREE + 1)];
+    double *const A = H->a;
+    for (int r = 0; r < 2 * (p + 1); ++r) {
+      const size_t dof = off + 2 * (size_t)bm->gp[g0].first + (size_t)r;
+      ri[r] = H->row[dof];
+      ci[r] = H->col[dof];
+    }
     for (int t = 0; t < n; ++t) {
       const fz_gauss_point *gp = &bm->gp[g0 + t];
       const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1),
@@ -479,7 +487,6 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
     for (int k = 0; k <= p; ++k)
       for (int l = k; l <= p; ++l) {
         double b00 = 0.0, b01 = 0.0, b10 = 0.0, b11 = 0.0;
-        double *Bkl = H0 + 2 * k * ld + 2 * l, *Blk = H0 + 2 * l * ld + 2 * k;
         for (int t = 0; t < n; ++t) {
           const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1);
           const double u1 = N1[k], u2 = N1[p + 1 + k], *vl = v[t][l];
@@ -488,15 +495,15 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
           b10 += u1 * vl[4] + u2 * vl[5];
           b11 += u1 * vl[6] + u2 * vl[7];
         }
-        Bkl[0] += b00;
-        Bkl[1] += b01;
-        Bkl[ld] += b10;
-        Bkl[ld + 1] += b11;
+        A[ri[2 * k] + ci[2 * l]] += b00;
+        A[ri[2 * k] + ci[2 * l + 1]] += b01;
+        A[ri[2 * k + 1] + ci[2 * l]] += b10;
+        A[ri[2 * k + 1] + ci[2 * l + 1]] += b11;
         if (l != k) {
-          Blk[0] += b00;
-          Blk[1] += b10;
-          Blk[ld] += b01;
-          Blk[ld + 1] += b11;
+          A[ri[2 * l] + ci[2 * k]] += b00;
+          A[ri[2 * l] + ci[2 * k + 1]] += b10;
+          A[ri[2 * l + 1] + ci[2 * k]] += b01;
+          A[ri[2 * l + 1] + ci[2 * k + 1]] += b11;
         }
       }
     g0 = g1;

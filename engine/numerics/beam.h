@@ -9,6 +9,8 @@
 #include <flexzoo/plugin.h>
 #include <flexzoo/settings.h>
 
+#include "matref.h"
+
 /** Tabulated data of one quadrature point. */
 typedef struct fz_gauss_point {
   int first;     /* index of the first non-zero basis function */
@@ -76,10 +78,10 @@ double fz_beam_energy(const fz_beam *bm, const double *P);
 /** Add the gradient of the energy to g (2n values). */
 void fz_beam_gradient_add(const fz_beam *bm, const double *P, double *g);
 /**
- * Add the Hessian to the dense matrix H (row stride ld) at row/column
- * offset off; the gradient too when g is not NULL.
+ * Add the Hessian to H, the beam's coordinates at row/column offset off;
+ * the gradient too when g is not NULL.
  */
-void fz_beam_hessian_add(const fz_beam *bm, const double *P, double *H,
-                         size_t ld, size_t off, double *g);
+void fz_beam_hessian_add(const fz_beam *bm, const double *P,
+                         const fz_mat_ref *H, size_t off, double *g);
 
 #endif

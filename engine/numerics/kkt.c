@@ -13,9 +13,11 @@
 
 struct fz_kkt {
   size_t N, b, W; /* order, bandwidth, band row length 3b + 1 */
-  double *dense;  /* N x N assembly buffer, zero outside assembly */
-  size_t nnz;
-  size_t *src, *dst;    /* pattern: dense index -> band index */
+  size_t AW;      /* assembly band row length 2b + 1 */
+  double *asm_;   /* N x AW assembly band (new numbering), zero outside
+                     assembly: row r holds columns r - b .. r + b */
+  size_t *arow;   /* arow[i] + inv[j]: entry (i, j) of the assembly band */
+  fz_mat_ref ref; /* the assembly band as the assembly code sees it */
   size_t *inv;          /* new index of each original row */
   size_t *rowptr, *col; /* pattern by original rows (CSR), for apply */
   double *band;         /* N x W: row i holds columns i - b .. i + 2b */
@@ -94,42 +96,37 @@ static void rcm(size_t N, const size_t *ptr, const size_t *adj, size_t *perm) {
   free(seen);
 }
 
-fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
+fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col) {
   fz_kkt *k = calloc(1, sizeof *k);
-  size_t *ptr = NULL, *adj = NULL, *inv = NULL, nnz = 0, e;
+  size_t *ptr = NULL, *adj = NULL, *inv = NULL, nnz = rowptr[N], e;
   if (!k)
     return NULL;
   k->N = N;
-  for (size_t i = 0; i < N; ++i)
-    for (size_t j = 0; j < N; ++j)
-      nnz += pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0;
-  ptr = calloc(N + 1, sizeof *ptr);
+  ptr = malloc((N + 1) * sizeof *ptr);
   adj = malloc((nnz + 1) * sizeof *adj);
-  inv = k->inv = malloc(N * sizeof *inv); /* kept: the scatter needs it */
+  inv = k->inv = malloc(N * sizeof *inv);
   k->perm = malloc(N * sizeof *k->perm);
-  k->src = malloc((nnz + N) * sizeof *k->src);
-  k->dst = malloc((nnz + N) * sizeof *k->dst);
   k->col = malloc((nnz + N) * sizeof *k->col);
   k->rowptr = malloc((N + 1) * sizeof *k->rowptr);
-  k->dense = calloc(N * N, sizeof *k->dense);
+  k->arow = malloc(N * sizeof *k->arow);
   k->scale = malloc(N * sizeof *k->scale);
   k->piv = malloc(N * sizeof *k->piv);
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
-  if (!ptr || !adj || !inv || !k->perm || !k->src || !k->dst || !k->col ||
-      !k->rowptr || !k->dense || !k->scale || !k->piv || !k->rpiv || !k->work) {
+  if (!ptr || !adj || !inv || !k->perm || !k->col || !k->rowptr ||
+      !k->arow || !k->scale || !k->piv || !k->rpiv || !k->work) {
     free(ptr);
     free(adj);
     fz_kkt_free(k);
     return NULL;
   }
-  /* Symmetrised adjacency without the diagonal. */
+  /* Adjacency without the diagonal (the pattern is symmetric). */
   e = 0;
   for (size_t i = 0; i < N; ++i) {
     ptr[i] = e;
-    for (size_t j = 0; j < N; ++j)
-      if (i != j && (pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0))
-        adj[e++] = j;
+    for (size_t q = rowptr[i]; q < rowptr[i + 1]; ++q)
+      if (col[q] != i)
+        adj[e++] = col[q];
   }
   ptr[N] = e;
   rcm(N, ptr, adj, k->perm);
@@ -144,41 +141,50 @@ fz_kkt *fz_kkt_new(size_t N, const double *pattern) {
         k->b = d;
     }
   k->W = 3 * k->b + 1;
+  k->AW = 2 * k->b + 1;
   k->band = calloc(N * k->W, sizeof *k->band);
+  k->asm_ = calloc(N * k->AW, sizeof *k->asm_);
   k->last0 = calloc(N, sizeof *k->last0);
   k->last = calloc(N, sizeof *k->last);
-  /* The map from the dense buffer to the band: the pattern plus the
-   * diagonal (always kept, so a zero diagonal is still a stored entry). */
-  nnz = 0;
-  for (size_t i = 0; i < N; ++i) {
-    k->rowptr[i] = nnz;
-    for (size_t j = 0; j < N; ++j)
-      if (i == j || pattern[i * N + j] != 0.0 || pattern[j * N + i] != 0.0) {
-        k->src[nnz] = i * N + j;
-        k->col[nnz] = j;
-        k->dst[nnz] = BAND(k, inv[i], inv[j]);
-        ++nnz;
-        if (inv[j] > k->last0[inv[i]])
-          k->last0[inv[i]] = inv[j];
-      }
-  }
-  k->rowptr[N] = nnz;
-  k->nnz = nnz;
   free(ptr);
   free(adj);
-  if (!k->band || !k->last0 || !k->last) {
+  if (!k->band || !k->asm_ || !k->last0 || !k->last) {
     fz_kkt_free(k);
     return NULL;
   }
+  /* Entry (i, j) of the assembly band: row inv[i], column inv[j], i.e.
+   * inv[i] * AW + inv[j] - inv[i] + b. */
+  for (size_t i = 0; i < N; ++i)
+    k->arow[i] = inv[i] * (k->AW - 1) + k->b;
+  k->ref.a = k->asm_;
+  k->ref.row = k->arow;
+  k->ref.col = k->inv;
+  /* The pattern by original rows, the diagonal always kept (a zero
+   * diagonal is still a stored entry), for apply and the structural extent
+   * of each row. */
+  nnz = 0;
+  for (size_t i = 0; i < N; ++i) {
+    int diag = 0;
+    k->rowptr[i] = nnz;
+    for (size_t q = rowptr[i]; q < rowptr[i + 1]; ++q) {
+      k->col[nnz++] = col[q];
+      diag |= col[q] == i;
+    }
+    if (!diag)
+      k->col[nnz++] = i;
+    for (size_t q = k->rowptr[i]; q < nnz; ++q)
+      if (inv[k->col[q]] > k->last0[inv[i]])
+        k->last0[inv[i]] = inv[k->col[q]];
+  }
+  k->rowptr[N] = nnz;
   return k;
 }
 
 void fz_kkt_free(fz_kkt *k) {
   if (!k)
     return;
-  free(k->dense);
-  free(k->src);
-  free(k->dst);
+  free(k->asm_);
+  free(k->arow);
   free(k->inv);
   free(k->col);
   free(k->rowptr);
@@ -193,27 +199,32 @@ void fz_kkt_free(fz_kkt *k) {
   free(k);
 }
 
-double *fz_kkt_matrix(fz_kkt *k) {
-  return k->dense;
+const fz_mat_ref *fz_kkt_matrix(fz_kkt *k) {
+  return &k->ref;
+}
+
+size_t fz_kkt_bandwidth(const fz_kkt *k) {
+  return k->b;
 }
 int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
   const size_t N = k->N, b = k->b, W = k->W;
   double *B = k->band, umin = HUGE_VAL, umax = 0.0;
 
   double *w1 = k->scale, *w2 = k->work;
-  memset(B, 0, N * W * sizeof *B);
-  /* Scatter into the band, taking the row maxima on the way (a row at a
-   * time, the maximum in a register; every row holds its diagonal). */
-  for (size_t i = 0; i < N; ++i) {
-    double mx = 0.0;
-    for (size_t e = k->rowptr[i]; e < k->rowptr[i + 1]; ++e) {
-      const double v = k->dense[k->src[e]];
-      B[k->dst[e]] = v;
-      k->dense[k->src[e]] = 0.0;
-      mx = dmax(mx, fabs(v));
+  const size_t AW = k->AW;
+  /* Copy the assembly band into the factor's band (its first 2b + 1
+   * columns of each row), taking the row maxima on the way, and zero it
+   * for the next assembly. */
+  for (size_t r = 0; r < N; ++r) {
+    double *dst = B + r * W, *src = k->asm_ + r * AW, mx = 0.0;
+    for (size_t j = 0; j < AW; ++j) {
+      dst[j] = src[j];
+      mx = dmax(mx, fabs(src[j]));
     }
-    w1[k->inv[i]] = mx;
+    memset(dst + AW, 0, (W - AW) * sizeof *dst);
+    w1[r] = mx;
   }
+  memset(k->asm_, 0, N * AW * sizeof *k->asm_);
   /* Symmetric equilibration D K D, two Ruiz sweeps: every row and column
    * scaled by the inverse square root of its largest entry, twice. K is
    * symmetric, so row and column maxima agree. The second sweep's maxima
@@ -336,15 +347,14 @@ void fz_kkt_solve(fz_kkt *k, double *x) {
 void fz_kkt_apply(const fz_kkt *k, const double *x, double *y) {
   const size_t N = k->N;
   for (size_t i = 0; i < N; ++i) {
-    const double *row = k->dense + i * N;
+    const double *row = k->asm_ + k->arow[i];
     double s = 0.0;
     for (size_t e = k->rowptr[i]; e < k->rowptr[i + 1]; ++e)
-      s += row[k->col[e]] * x[k->col[e]];
+      s += row[k->inv[k->col[e]]] * x[k->col[e]];
     y[i] = s;
   }
 }
 
 void fz_kkt_clear(fz_kkt *k) {
-  for (size_t e = 0; e < k->nnz; ++e)
-    k->dense[k->src[e]] = 0.0;
+  memset(k->asm_, 0, k->N * k->AW * sizeof *k->asm_);
 }

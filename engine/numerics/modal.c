@@ -21,6 +21,10 @@
 
 #include "model_internal.h"
 
+/* Dense: n^2 doubles and n^3 operations. 3000 coordinates are 72 MB per
+ * matrix and seconds per output point. */
+#define FZ_MODAL_MAX_DOFS 3000
+
 static int cmp_desc(const void *a, const void *b) {
   const double x = *(const double *)a, y = *(const double *)b;
   return (x < y) - (x > y);
@@ -30,7 +34,8 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
                          double *hz, fz_error *err) {
   const size_t n = m->ndof, nc = m->nc, N = n + nc;
   size_t r = n - nc, k;
-  double *K = NULL, *J = NULL, *mu = NULL;
+  double *J = NULL, *mu = NULL, *nlam = NULL;
+  fz_mat_ref mref = {NULL, NULL, NULL};
   gsl_matrix *JT = NULL, *Q = NULL, *R = NULL, *Kr = NULL, *Mr = NULL,
              *T = NULL, *Mf = NULL, *Kf = NULL;
   gsl_vector *tau = NULL, *eval = NULL;
@@ -41,8 +46,15 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
     return fz_error_set(err, -1, "frequencies need the mass matrix");
   if (nc >= n)
     return fz_error_set(err, -1, "no free degree of freedom to vibrate");
-  K = calloc(N * N, sizeof *K);
+  (void)N;
+  if (n > FZ_MODAL_MAX_DOFS)
+    return fz_error_set(err, -1,
+                        "natural frequencies use a dense eigensolver, for at "
+                        "most %d coordinates; this model has %zu (use fewer "
+                        "control points)",
+                        FZ_MODAL_MAX_DOFS, n);
   J = calloc(nc * n, sizeof *J);
+  nlam = malloc(nc * sizeof *nlam);
   mu = malloc(r * sizeof *mu);
   JT = gsl_matrix_alloc(n, nc);
   Q = gsl_matrix_alloc(n, n);
@@ -55,16 +67,22 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
   Mr = gsl_matrix_alloc(r, r);
   eval = gsl_vector_alloc(r);
   ws = gsl_eigen_gensymm_alloc(r);
-  if (!K || !J || !mu || !JT || !Q || !R || !tau || !Kf || !Mf || !T || !Kr ||
+  if (!J || !nlam || !mu || !JT || !Q || !R || !tau || !Kf || !Mf || !T || !Kr ||
       !Mr || !eval || !ws) {
     rc = fz_error_set(err, -1, "out of memory for the modal analysis");
     goto done;
   }
-  fz_model_kkt(m, x, 0.0, NULL, K);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j)
-      gsl_matrix_set(Kf, i, j, K[i * N + j]);
-  fz_model_mass_add(m, 1.0, Mf->data, Mf->tda);
+  /* The Hessian of the Lagrangian U - lambda . Phi (the KKT matrix's upper
+   * left block), and the mass matrix. */
+  fz_model_hessian(m, x, Kf->data);
+  for (size_t i = 0; i < nc; ++i)
+    nlam[i] = -x[n + i];
+  fz_model_constraint_hessian_add(m, x, nlam, Kf->data);
+  if (fz_mat_ref_dense_init(&mref, Mf->data, n, Mf->tda) < 0) {
+    rc = fz_error_set(err, -1, "out of memory for the modal analysis");
+    goto done;
+  }
+  fz_model_mass_add(m, 1.0, &mref);
   fz_model_constraint_jacobian(m, x, J);
   for (size_t i = 0; i < nc; ++i)
     for (size_t j = 0; j < n; ++j)
@@ -95,7 +113,8 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
     hz[i] =
         (size_t)i < r && mu[i] > 0.0 ? 1.0 / (2.0 * M_PI * sqrt(mu[i])) : NAN;
 done:
-  free(K);
+  fz_mat_ref_dense_clear(&mref);
+  free(nlam);
   free(J);
   free(mu);
   gsl_matrix_free(JT);

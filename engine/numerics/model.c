@@ -300,13 +300,19 @@ static int model_finalize(fz_model *m, const fz_builder *b,
       c->sa = (t1[0] * t2[1] - t1[1] * t2[0]) / l;
     }
   }
-  /* G1 rows at every C0 break (the beam itself stays smooth). */
+  /* G1 rows at every C0 break (the beam itself stays smooth): interior
+   * knots repeated p times or more, found in one pass over the sorted
+   * knots. */
   for (i = 0; i < m->nsplines; ++i) {
     const fz_beam *bm = &m->beams[i];
-    for (int k = bm->p + 1; k < bm->n; ++k) {
+    for (int k = bm->p + 1; k < bm->n;) {
       const double u = bm->knots[k];
+      int run = 1;
       fz_constraint *c;
-      if (u == bm->knots[k - 1] || !is_break(bm, u))
+      while (k + run < bm->n && bm->knots[k + run] == u)
+        ++run;
+      k += run;
+      if (run < bm->p || !(u > 0.0 && u < 1.0))
         continue;
       c = add_con(m, FZ_C_ANGLE, "beam continuity");
       site_init(m, &c->s1, i, u, 1);
@@ -451,11 +457,40 @@ void fz_model_gradient(const fz_model *m, const double *q, double *g) {
     fz_beam_gradient_add(&m->beams[i], q + m->off[i], g + m->off[i]);
 }
 
+int fz_mat_ref_dense_init(fz_mat_ref *M, double *a, size_t n, size_t ld) {
+  size_t *row = malloc((n + 1) * sizeof *row), *col = malloc((n + 1) * sizeof *col);
+  if (!row || !col) {
+    free(row);
+    free(col);
+    return -1;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    row[i] = i * ld;
+    col[i] = i;
+  }
+  M->a = a;
+  M->row = row;
+  M->col = col;
+  return 0;
+}
+
+void fz_mat_ref_dense_clear(fz_mat_ref *M) {
+  free((size_t *)M->row);
+  free((size_t *)M->col);
+  M->row = M->col = NULL;
+}
+
 void fz_model_hessian(const fz_model *m, const double *q, double *H) {
+  fz_mat_ref ref;
+  if (fz_mat_ref_dense_init(&ref, H, m->ndof, m->ndof) < 0) {
+    for (size_t i = 0; i < m->ndof * m->ndof; ++i)
+      H[i] = NAN; /* out of memory: never a plausible matrix */
+    return;
+  }
   memset(H, 0, m->ndof * m->ndof * sizeof *H);
   for (int i = 0; i < m->nsplines; ++i)
-    fz_beam_hessian_add(&m->beams[i], q + m->off[i], H, m->ndof, m->off[i],
-                        NULL);
+    fz_beam_hessian_add(&m->beams[i], q + m->off[i], &ref, m->off[i], NULL);
+  fz_mat_ref_dense_clear(&ref);
 }
 
 void fz_model_constraints(const fz_model *m, const double *q, double theta,
@@ -500,16 +535,17 @@ void fz_model_constraint_hessian_add(const fz_model *m, const double *q,
 
 /* Jacobian entries into both off-diagonal blocks of K, negated. */
 typedef struct kkt_ctx {
-  double *K, *F;
+  const fz_mat_ref *K;
+  double *F;
   const double *lambda;
-  size_t N, ndof;
+  size_t ndof;
 } kkt_ctx;
 
 static void kkt_jac(void *ctx, size_t row, size_t col, double v) {
   kkt_ctx *k = ctx;
   if (k->K) {
-    k->K[(k->ndof + row) * k->N + col] -= v;
-    k->K[col * k->N + k->ndof + row] -= v;
+    fz_mat_add(k->K, k->ndof + row, col, -v);
+    fz_mat_add(k->K, col, k->ndof + row, -v);
   }
   if (k->F)
     k->F[col] -= v * k->lambda[row];
@@ -517,21 +553,21 @@ static void kkt_jac(void *ctx, size_t row, size_t col, double v) {
 
 static void kkt_hess(void *ctx, size_t i, size_t j, double v) {
   kkt_ctx *k = ctx;
-  k->K[i * k->N + j] -= v;
+  fz_mat_add(k->K, i, j, -v);
 }
 
 void fz_model_kkt(const fz_model *m, const double *x, double theta, double *F,
-                  double *K) {
+                  const fz_mat_ref *K) {
   const size_t N = m->ndof + m->nc;
   const double *lambda = x + m->ndof;
-  kkt_ctx kc = {K, F, lambda, N, m->ndof};
+  kkt_ctx kc = {K, F, lambda, m->ndof};
   fz_sink sink = {kkt_jac, K ? kkt_hess : NULL, &kc};
 
   if (F)
     memset(F, 0, N * sizeof *F);
   for (int i = 0; i < m->nsplines; ++i) {
     if (K)
-      fz_beam_hessian_add(&m->beams[i], x + m->off[i], K, N, m->off[i],
+      fz_beam_hessian_add(&m->beams[i], x + m->off[i], K, m->off[i],
                           F ? F + m->off[i] : NULL);
     else
       fz_beam_gradient_add(&m->beams[i], x + m->off[i], F + m->off[i]);
@@ -582,21 +618,49 @@ void fz_model_frame_origin(const fz_model *m, const double *q, double o[2]) {
 
 /* ---- mass ---------------------------------------------------------------- */
 
-typedef struct mass_ctx {
-  double *M;
-  size_t ld, off;
-} mass_ctx;
+/* Upper-triangle entries of the mass matrix as they come, merged later. */
+typedef struct triplets {
+  size_t n, cap;
+  size_t *i, *j;
+  double *v;
+  size_t off;
+  int failed;
+} triplets;
 
-static void mass_acc(void *ctx, size_t i, size_t j, double v) {
-  mass_ctx *c = ctx;
-  c->M[(c->off + i) * c->ld + c->off + j] += v;
+static void triplet_add(void *ctx, size_t i, size_t j, double v) {
+  triplets *t = ctx;
+  if (t->failed)
+    return;
+  if (t->n == t->cap) {
+    const size_t cap = t->cap ? 2 * t->cap : 1024;
+    size_t *ni = realloc(t->i, cap * sizeof *ni);
+    size_t *nj = ni ? realloc(t->j, cap * sizeof *nj) : NULL;
+    double *nv = nj ? realloc(t->v, cap * sizeof *nv) : NULL;
+    if (ni)
+      t->i = ni;
+    if (nj)
+      t->j = nj;
+    if (!nv) {
+      t->failed = 1;
+      return;
+    }
+    t->v = nv;
+    t->cap = cap;
+  }
+  t->i[t->n] = t->off + i;
+  t->j[t->n] = t->off + j;
+  t->v[t->n++] = v;
 }
 
 int fz_model_set_mass(fz_model *m, double density, const fz_body2 *b2,
                       fz_error *err) {
   const size_t n = m->ndof;
-  double *M, mass, inertia;
-  size_t nnz = 0;
+  double mass, inertia;
+  triplets t = {0};
+  size_t *rowcnt = NULL, *start = NULL;
+  size_t *ci = NULL;
+  double *cv = NULL;
+  int rc = 0;
   if (!(density > 0.0 && isfinite(density)))
     return fz_error_set(err, -1, "density %g t/mm^3 must be positive",
                         density);
@@ -611,46 +675,88 @@ int fz_model_set_mass(fz_model *m, double density, const fz_body2 *b2,
                       12.0;
   if (!isfinite(mass) || !isfinite(inertia))
     return fz_error_set(err, -1, "body 2: non-finite mass or inertia");
-  M = calloc(n * n, sizeof *M);
-  if (!M)
-    return fz_error_set(err, -1, "out of memory for the mass matrix");
   for (int i = 0; i < m->nsplines; ++i) {
-    mass_ctx c = {M, n, m->off[i]};
-    fz_beam_mass(&m->beams[i], density, mass_acc, &c);
+    t.off = m->off[i];
+    fz_beam_mass(&m->beams[i], density, triplet_add, &t);
   }
-  M[m->body_off * (n + 1)] += mass;
-  M[(m->body_off + 1) * (n + 1)] += mass;
-  M[(m->body_off + 2) * (n + 1)] += inertia;
-  for (size_t i = 0; i < n * n; ++i)
-    nnz += M[i] != 0.0;
+  t.off = 0;
+  triplet_add(&t, m->body_off, m->body_off, mass);
+  triplet_add(&t, m->body_off + 1, m->body_off + 1, mass);
+  triplet_add(&t, m->body_off + 2, m->body_off + 2, inertia);
+  /* Merge duplicates row by row: bucket the entries by row, then sum each
+   * row's entries by column (few per row: a dense scratch row indexed by
+   * column, reset after each row). */
+  rowcnt = calloc(n + 1, sizeof *rowcnt);
+  start = calloc(n + 1, sizeof *start);
+  ci = malloc((t.n + 1) * sizeof *ci);
+  cv = malloc((t.n + 1) * sizeof *cv);
+  if (t.failed || !rowcnt || !start || !ci || !cv) {
+    rc = fz_error_set(err, -1, "out of memory for the mass matrix");
+    goto done;
+  }
+  for (size_t e = 0; e < t.n; ++e)
+    ++rowcnt[t.i[e]];
+  for (size_t r = 0; r < n; ++r)
+    start[r + 1] = start[r] + rowcnt[r];
+  memset(rowcnt, 0, (n + 1) * sizeof *rowcnt);
+  for (size_t e = 0; e < t.n; ++e) {
+    const size_t r = t.i[e], at = start[r] + rowcnt[r]++;
+    ci[at] = t.j[e];
+    cv[at] = t.v[e];
+  }
   free(m->mass_i);
   free(m->mass_j);
   free(m->mass_v);
-  m->mass_i = malloc((nnz + 1) * sizeof *m->mass_i);
-  m->mass_j = malloc((nnz + 1) * sizeof *m->mass_j);
-  m->mass_v = malloc((nnz + 1) * sizeof *m->mass_v);
-  if (!m->mass_i || !m->mass_j || !m->mass_v) {
-    free(M);
-    return fz_error_set(err, -1, "out of memory for the mass matrix");
-  }
+  m->mass_i = malloc((t.n + 1) * sizeof *m->mass_i);
+  m->mass_j = malloc((t.n + 1) * sizeof *m->mass_j);
+  m->mass_v = malloc((t.n + 1) * sizeof *m->mass_v);
   m->mass_nnz = 0;
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i; j < n; ++j)
-      if (M[i * n + j] != 0.0) {
-        m->mass_i[m->mass_nnz] = i;
-        m->mass_j[m->mass_nnz] = j;
-        m->mass_v[m->mass_nnz++] = M[i * n + j];
+  if (!m->mass_i || !m->mass_j || !m->mass_v) {
+    rc = fz_error_set(err, -1, "out of memory for the mass matrix");
+    goto done;
+  }
+  for (size_t r = 0; r < n; ++r) {
+    const size_t e0 = start[r], e1 = start[r + 1];
+    /* Insertion sort by column (a row has a few dozen entries), then sum
+     * runs of equal columns. */
+    for (size_t a = e0 + 1; a < e1; ++a)
+      for (size_t c = a; c > e0 && ci[c] < ci[c - 1]; --c) {
+        const size_t tc = ci[c];
+        const double tv = cv[c];
+        ci[c] = ci[c - 1];
+        cv[c] = cv[c - 1];
+        ci[c - 1] = tc;
+        cv[c - 1] = tv;
       }
-  free(M);
-  return 0;
+    for (size_t a = e0; a < e1;) {
+      double v = 0.0;
+      size_t c = ci[a];
+      for (; a < e1 && ci[a] == c; ++a)
+        v += cv[a];
+      if (v != 0.0) {
+        m->mass_i[m->mass_nnz] = r;
+        m->mass_j[m->mass_nnz] = c;
+        m->mass_v[m->mass_nnz++] = v;
+      }
+    }
+  }
+done:
+  free(t.i);
+  free(t.j);
+  free(t.v);
+  free(rowcnt);
+  free(start);
+  free(ci);
+  free(cv);
+  return rc;
 }
 
-void fz_model_mass_add(const fz_model *m, double scale, double *K, size_t ld) {
+void fz_model_mass_add(const fz_model *m, double scale, const fz_mat_ref *K) {
   for (size_t e = 0; e < m->mass_nnz; ++e) {
     const size_t i = m->mass_i[e], j = m->mass_j[e];
-    K[i * ld + j] += scale * m->mass_v[e];
+    fz_mat_add(K, i, j, scale * m->mass_v[e]);
     if (i != j)
-      K[j * ld + i] += scale * m->mass_v[e];
+      fz_mat_add(K, j, i, scale * m->mass_v[e]);
   }
 }
 
@@ -672,36 +778,157 @@ double fz_model_kinetic_energy(const fz_model *m, const double *v) {
   return T;
 }
 
-/* The sparsity pattern is the union of the non-zeros of K at two random
- * perturbed states with random multipliers (structural non-zeros cannot
- * all vanish by accident there), plus the mass matrix when prepared. */
-struct fz_kkt *fz_model_kkt_workspace(const fz_model *m, double *x, double *F) {
-  const size_t N = m->ndof + m->nc;
-  double *pat = calloc(N * N, sizeof *pat), *tmp = calloc(N * N, sizeof *tmp);
-  unsigned long seed = 2385;
-  fz_kkt *k = NULL;
-  if (pat && tmp) {
-    for (int trial = 0; trial < 2; ++trial) {
-      fz_model_reference_state(m, x);
-      for (size_t i = 0; i < N; ++i) {
-        double r;
-        seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-        r = (double)(seed >> 11) / 9007199254740992.0 - 0.5;
-        x[i] = i < m->ndof ? x[i] + 1e-2 * m->lscale * r : 10.0 * r;
-      }
-      memset(tmp, 0, N * N * sizeof *tmp);
-      fz_model_kkt(m, x, 0.3, F, tmp);
-      for (size_t i = 0; i < N * N; ++i)
-        pat[i] += fabs(tmp[i]);
+/* ---- the KKT pattern ------------------------------------------------------ */
+
+/* Pairs (i, j) of structural non-zeros found through the constraint sink. */
+typedef struct pairs {
+  size_t n, cap;
+  size_t (*p)[2];
+  size_t ndof;
+  int failed;
+} pairs;
+
+static void pair_add(pairs *ps, size_t i, size_t j) {
+  if (ps->failed)
+    return;
+  if (ps->n == ps->cap) {
+    const size_t cap = ps->cap ? 2 * ps->cap : 256;
+    size_t(*np)[2] = realloc(ps->p, cap * sizeof *np);
+    if (!np) {
+      ps->failed = 1;
+      return;
     }
-    for (size_t e = 0; e < m->mass_nnz; ++e) {
-      pat[m->mass_i[e] * N + m->mass_j[e]] = 1.0;
-      pat[m->mass_j[e] * N + m->mass_i[e]] = 1.0;
-    }
-    k = fz_kkt_new(N, pat);
+    ps->p = np;
+    ps->cap = cap;
   }
-  free(pat);
-  free(tmp);
-  memset(x, 0, N * sizeof *x);
+  ps->p[ps->n][0] = i;
+  ps->p[ps->n++][1] = j;
+}
+
+static void pattern_jac(void *ctx, size_t row, size_t col, double v) {
+  pairs *ps = ctx;
+  (void)v;
+  pair_add(ps, ps->ndof + row, col);
+  pair_add(ps, col, ps->ndof + row);
+}
+
+static void pattern_hess(void *ctx, size_t i, size_t j, double v) {
+  (void)v;
+  pair_add(ctx, i, j);
+  pair_add(ctx, j, i);
+}
+
+static int cmp_pair(const void *a, const void *b) {
+  const size_t *x = a, *y = b;
+  if (x[0] != y[0])
+    return (x[0] > y[0]) - (x[0] < y[0]);
+  return (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+/* The structural non-zeros of the KKT matrix, both triangles and the
+ * diagonal, as CSR, found from the structure alone (no matrix is formed):
+ * a beam couples the control points that share a knot span (its stiffness
+ * and its mass), the constraints couple what their sink reports at the
+ * reference state with unit multipliers (which entries a constraint
+ * reports depends on its type and sites, never on the values), and body
+ * 2's mass is diagonal. */
+static int kkt_pattern(const fz_model *m, size_t **rowptr_out,
+                       size_t **col_out) {
+  const size_t n = m->ndof, N = n + m->nc;
+  size_t *lo = malloc(N * sizeof *lo), *hi = malloc(N * sizeof *hi);
+  size_t *rowptr = calloc(N + 1, sizeof *rowptr), *col = NULL;
+  double *x = calloc(N, sizeof *x);
+  pairs ps = {0, 0, NULL, n, 0};
+  int rc = -1;
+  if (!lo || !hi || !rowptr || !x)
+    goto done;
+  /* Beam rows: the contiguous range of dofs of the control points that
+   * share a span with the row's. */
+  for (size_t r = 0; r < N; ++r) {
+    lo[r] = r;
+    hi[r] = r;
+  }
+  for (int i = 0; i < m->nsplines; ++i) {
+    const fz_beam *bm = &m->beams[i];
+    int prev = -1;
+    for (int g = 0; g < bm->ngauss; ++g) {
+      const int f = bm->gp[g].first;
+      if (f == prev)
+        continue;
+      prev = f;
+      for (int a = f; a <= f + bm->p; ++a)
+        for (int c = 0; c < 2; ++c) {
+          const size_t r = m->off[i] + 2 * (size_t)a + (size_t)c;
+          const size_t l = m->off[i] + 2 * (size_t)f,
+                       h = m->off[i] + 2 * (size_t)(f + bm->p) + 1;
+          if (l < lo[r])
+            lo[r] = l;
+          if (h > hi[r])
+            hi[r] = h;
+        }
+    }
+  }
+  /* Constraint entries, sorted and unique. */
+  fz_model_reference_state(m, x);
+  for (size_t r = n; r < N; ++r)
+    x[r] = 1.0;
+  {
+    fz_sink sink = {pattern_jac, pattern_hess, &ps};
+    for (int k = 0; k < m->ncons; ++k)
+      fz_constraint_eval(&m->cons[k], x, m->body_off, 0.0, x + n, NULL, &sink);
+  }
+  if (ps.failed)
+    goto done;
+  qsort(ps.p, ps.n, sizeof *ps.p, cmp_pair);
+  /* Two passes: count, then fill; a row is its range merged with its
+   * constraint entries outside the range. */
+  for (int pass = 0; pass < 2; ++pass) {
+    size_t e = 0, w = 0;
+    for (size_t r = 0; r < N; ++r) {
+      size_t cnt = hi[r] - lo[r] + 1, c;
+      if (pass)
+        for (c = lo[r]; c <= hi[r]; ++c)
+          col[w + c - lo[r]] = c;
+      for (; e < ps.n && ps.p[e][0] == r; ++e) {
+        const size_t j = ps.p[e][1];
+        if ((j >= lo[r] && j <= hi[r]) ||
+            (e > 0 && ps.p[e - 1][0] == r && ps.p[e - 1][1] == j))
+          continue;
+        if (pass)
+          col[w + cnt] = j;
+        ++cnt;
+      }
+      if (pass)
+        w += cnt;
+      else
+        rowptr[r + 1] = rowptr[r] + cnt;
+    }
+    if (!pass && !(col = malloc((rowptr[N] + 1) * sizeof *col)))
+      goto done;
+  }
+  rc = 0;
+done:
+  free(lo);
+  free(hi);
+  free(x);
+  free(ps.p);
+  if (rc < 0) {
+    free(rowptr);
+    free(col);
+    rowptr = col = NULL;
+  }
+  *rowptr_out = rowptr;
+  *col_out = col;
+  return rc;
+}
+
+struct fz_kkt *fz_model_kkt_workspace(const fz_model *m) {
+  size_t *rowptr, *col;
+  fz_kkt *k;
+  if (kkt_pattern(m, &rowptr, &col) < 0)
+    return NULL;
+  k = fz_kkt_new(m->ndof + m->nc, rowptr, col);
+  free(rowptr);
+  free(col);
   return k;
 }

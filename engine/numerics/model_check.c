@@ -254,13 +254,16 @@ static int check_quadrature(const fz_model *m, fz_error *err) {
   for (int i = 0; i < m->nsplines; ++i) {
     const fz_beam *bm = &m->beams[i];
     int spans = 0, breaks = 0, need;
-    for (int k = bm->p; k < bm->n; ++k) {
-      const double u = bm->knots[k + 1];
-      int mult = 0;
-      spans += u > bm->knots[k];
-      for (int j = k + 1; u > bm->knots[k] && u < 1.0 && j < bm->n; ++j)
-        mult += bm->knots[j] == u;
-      breaks += mult >= bm->p;
+    /* Non-empty spans, and interior knots repeated p times or more (one
+     * pass over the sorted knots). */
+    for (int k = bm->p; k < bm->n; ++k)
+      spans += bm->knots[k + 1] > bm->knots[k];
+    for (int k = bm->p + 1; k < bm->n;) {
+      int run = 1;
+      while (k + run < bm->n && bm->knots[k + run] == bm->knots[k])
+        ++run;
+      breaks += run >= bm->p && bm->knots[k] > 0.0 && bm->knots[k] < 1.0;
+      k += run;
     }
     need = 2 * bm->n - 3 - breaks;
     if (2 * bm->ngauss >= need)

@@ -7,6 +7,7 @@
 
 #include "beam.h"
 #include "constraint.h"
+#include "matref.h"
 
 struct fz_model {
   const fz_hinge_type *type;
@@ -34,21 +35,20 @@ struct fz_model {
  * Residual and Jacobian of the equilibrium system in x = (q, lambda):
  *   F = [ grad U - Phi_q^T lambda ; -Phi(q, theta) ],
  *   K = [ H - sum lambda_k d2Phi_k , -Phi_q^T ; -Phi_q , 0 ]   (symmetric).
- * K is dense row-major N x N (N = ndof + nc); entries are *added* (the
- * caller zeroes it, see kkt.h). F is overwritten. Either may be NULL.
+ * K's entries are *added* through the reference (the KKT workspace's band,
+ * kkt.h, or a dense matrix); F is overwritten. Either may be NULL.
  */
 void fz_model_kkt(const fz_model *m, const double *x, double theta, double *F,
-                  double *K);
+                  const fz_mat_ref *K);
 
-/* Add scale * M into the dense matrix K (row stride ld), both triangles. */
-void fz_model_mass_add(const fz_model *m, double scale, double *K, size_t ld);
+/* Add scale * M into K, both triangles. */
+void fz_model_mass_add(const fz_model *m, double scale, const fz_mat_ref *K);
 /* out += M v (v and out of length ndof). */
 void fz_model_mass_apply(const fz_model *m, const double *v, double *out);
 
-/* The KKT workspace of a model (kkt.h): pattern from K at random states.
- * x and F (length ndof + nc) are scratch. With the mass matrix prepared,
- * its pattern is included. */
-struct fz_kkt *fz_model_kkt_workspace(const fz_model *m, double *x, double *F);
+/* The KKT workspace of a model (kkt.h), its pattern from the model's
+ * structure (the mass matrix's included). NULL when out of memory. */
+struct fz_kkt *fz_model_kkt_workspace(const fz_model *m);
 
 /* Structural check before the first solve (model_check.c): the KKT matrix
  * at the reference configuration must be regular; if not, the spline or

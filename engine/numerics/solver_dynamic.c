@@ -124,9 +124,10 @@ static int step(dyn *w, double t, double h, fz_error *err) {
     t0 = fz_walltime();
     drive_at(w->drive, t + h, th);
     if (refresh) {
-      double *K = fz_kkt_matrix(w->kkt), ratio;
+      const fz_mat_ref *K = fz_kkt_matrix(w->kkt);
+      double ratio;
       fz_model_kkt(w->m, w->x, th[0], w->F, K);
-      fz_model_mass_add(w->m, bprime, K, N);
+      fz_model_mass_add(w->m, bprime, K);
       w->st->time_assembly += fz_walltime() - t0;
       t0 = fz_walltime();
       w->st->factorizations++;
@@ -290,7 +291,9 @@ int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,
       *vn[i] = b;
     for (size_t i = 0; i < 7; ++i, b += w.ndof)
       *vq[i] = b;
-    w.kkt = fz_model_kkt_workspace(m, w.x, w.F);
+    w.kkt = fz_model_kkt_workspace(m);
+    if (w.kkt)
+      stats->bandwidth = fz_kkt_bandwidth(w.kkt);
   }
   if (!w.block || !w.kkt) {
     rc = fz_error_set(err, -1, "out of memory for %zu unknowns", w.N);

@@ -578,8 +578,11 @@ static int walk_to(walk *w, double *theta, double target, double *h,
         w->Fp[i] = w->x[i] - w->xpred[i];
         w->Fm[i] = w->xpred[i] - w->xsave[i];
       }
-      const double corr = rel_size(w, w->Fp, w->x);
-      if (corr > 0.5 * rel_size(w, w->Fm, w->x) && corr > JUMP_MIN)
+      /* Multipliers measured against their floor, as in Newton's test:
+       * near theta = 0 their round-off is all of them. */
+      const double corr = rel_size_floor(w, w->Fp, w->x, w->lam_floor);
+      if (corr > 0.5 * rel_size_floor(w, w->Fm, w->x, w->lam_floor) &&
+          corr > JUMP_MIN)
         status = NEWTON_JUMPED;
     }
     if (status != NEWTON_OK) {
@@ -623,7 +626,10 @@ static int walk_to(walk *w, double *theta, double target, double *h,
             th1 / DEG, w->pivot_ratio);
       tangent(w);
     }
-    if (step >= *h && iters <= 4)
+    /* An easy step not much shorter than h lets h grow (the equal steps
+     * towards a target are a little shorter than h: requiring step >= h
+     * kept h small for the rest of the run after a single rejection). */
+    if (step >= 0.5 * *h && iters <= 4)
       *h = fmin(hmax, 1.5 * *h);
     else if (iters > 8)
       *h = fmax(MIN_STEP, 0.5 * *h);
@@ -696,7 +702,9 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
     for (size_t i = 0; i < sizeof vec / sizeof vec[0]; ++i)
       *vec[i] = w.block + i * w.N;
     w.hist = w.block + 13 * w.N;
-    w.kkt = fz_model_kkt_workspace(m, w.x, w.F);
+    w.kkt = fz_model_kkt_workspace(m);
+    if (w.kkt)
+      stats->bandwidth = fz_kkt_bandwidth(w.kkt);
   }
   if (!w.block || !w.kkt) {
     rc = fz_error_set(err, -1, "out of memory for %zu unknowns", w.N);

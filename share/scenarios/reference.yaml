@@ -28,7 +28,7 @@ defaults:
   section:
     depth: 1          # out-of-plane thickness of the beams, mm, > 0 (default 1)
   discretization:
-    control_points: 6 # B-spline control points per beam, > degree, <= 1000 (default 6)
+    control_points: 6 # B-spline control points per beam, > degree, <= 10000 (default 6)
     degree: 3         # B-spline degree, 2..10 (default 3)
     quadrature: 4     # Gauss points per knot span, 1..20 (default 4)
     knots: uniform    # uniform (paper) | graded (by compliance) (default uniform)

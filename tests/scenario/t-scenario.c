@@ -441,10 +441,10 @@ static void test_range_errors(void) {
                   "degree < 2");
   expect_case_err("    discretization: {degree: 11, control_points: 40}\n",
                   "t.yaml:5:30: ", "between 2 and 10 (got 11)", "degree > 10");
-  expect_case_err("    discretization: {control_points: 1001}\n",
+  expect_case_err("    discretization: {control_points: 10001}\n",
                   "t.yaml:5:38: ",
-                  "discretization.control_points must be between 3 and 1000",
-                  "control_points > 1000");
+                  "discretization.control_points must be between 3 and 10000",
+                  "control_points > 10000");
   expect_case_err("    discretization: {quadrature: 0}\n", "t.yaml:5:34: ",
                   "discretization.quadrature must be between 1 and 20",
                   "quadrature < 1");
