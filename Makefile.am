@@ -122,17 +122,18 @@ EXTRA_DIST += tests/tap.sh
 TEST_LDADD = libflexzoo.la $(GSL_LIBS) $(LIBM)
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
-	tests/unit/t-numfmt tests/unit/t-quantity \
+	tests/unit/t-numfmt tests/unit/t-quantity tests/unit/t-directional \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 tests_unit_t_numfmt_LDADD = $(TEST_LDADD)
 tests_unit_t_quantity_LDADD = $(TEST_LDADD)
+tests_unit_t_directional_LDADD = $(TEST_LDADD)
 tests_unit_t_bspline_LDADD = $(TEST_LDADD)
 tests_unit_t_energy_fd_LDADD = $(TEST_LDADD)
 tests_exact_t_single_beam_SOURCES = tests/exact/t-single-beam.c tests/exact.c tests/exact.h
 tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
 tests_exact_t_cross_convergence_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/t-bspline tests/unit/t-energy-fd tests/unit/t-numfmt \
-	tests/unit/t-quantity \
+	tests/unit/t-quantity tests/unit/t-directional \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 check_PROGRAMS += tests/exact/t-invariants tests/dynamic/t-dynamic \
 	tests/stress/t-stress

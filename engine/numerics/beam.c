@@ -381,6 +381,36 @@ static inline void strain_vars(const fz_beam *bm, int g, const double *P,
   y[3] = y3;
 }
 
+/* The strain-space variables of P and of a direction V at once (the basis
+ * values are loaded once). */
+static inline void strain_vars2(const fz_beam *bm, int g, const double *P,
+                                const double *V, double y[4], double yd[4]) {
+  const int p = bm->p, f = bm->gp[g].first;
+  const double *N1 = bm->gN + (size_t)g * 2 * (p + 1), *N2 = N1 + p + 1;
+  const double *Q = P + 2 * f, *D = V + 2 * f;
+  double y0 = 0.0, y1 = 0.0, y2 = 0.0, y3 = 0.0;
+  double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+  for (int j = 0; j <= p; ++j) {
+    const double n1 = N1[j], n2 = N2[j];
+    y0 += n1 * Q[2 * j];
+    y1 += n1 * Q[2 * j + 1];
+    y2 += n2 * Q[2 * j];
+    y3 += n2 * Q[2 * j + 1];
+    z0 += n1 * D[2 * j];
+    z1 += n1 * D[2 * j + 1];
+    z2 += n2 * D[2 * j];
+    z3 += n2 * D[2 * j + 1];
+  }
+  y[0] = y0;
+  y[1] = y1;
+  y[2] = y2;
+  y[3] = y3;
+  yd[0] = z0;
+  yd[1] = z1;
+  yd[2] = z2;
+  yd[3] = z3;
+}
+
 /* Gauss points are taken a span at a time (at most SPAN_CHUNK together):
  * the points of a span touch the same control points, so their
  * contributions are summed in registers and added to the gradient and the
@@ -397,20 +427,25 @@ static int span_end(const fz_beam *bm, int g0) {
   return g1;
 }
 
-/* Add sum_t B_t^T G_t (G_t = W gr at point t of the span) to gout. */
+/* Add sum_t B_t^T G_t (G_t = W gr at point t of the span) to gout: point by
+ * point, the basis values in order (contiguous: the inner loop
+ * vectorises). */
 static void gradient_flush(const fz_beam *bm, int g0, int n,
                            const double (*G)[4], double *gout) {
   const int p = bm->p;
   double *out = gout + 2 * bm->gp[g0].first;
-  for (int j = 0; j <= p; ++j) {
-    double sx = 0.0, sy = 0.0;
-    for (int t = 0; t < n; ++t) {
-      const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1);
-      sx += N1[j] * G[t][0] + N1[p + 1 + j] * G[t][2];
-      sy += N1[j] * G[t][1] + N1[p + 1 + j] * G[t][3];
+  double sx[FZ_BSPLINE_MAX_DEGREE + 1] = {0}, sy[FZ_BSPLINE_MAX_DEGREE + 1] = {0};
+  for (int t = 0; t < n; ++t) {
+    const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1), *N2 = N1 + p + 1;
+    const double a = G[t][0], b = G[t][1], c = G[t][2], d = G[t][3];
+    for (int j = 0; j <= p; ++j) {
+      sx[j] += N1[j] * a + N2[j] * c;
+      sy[j] += N1[j] * b + N2[j] * d;
     }
-    out[2 * j] += sx;
-    out[2 * j + 1] += sy;
+  }
+  for (int j = 0; j <= p; ++j) {
+    out[2 * j] += sx[j];
+    out[2 * j + 1] += sy[j];
   }
 }
 
@@ -438,6 +473,35 @@ void fz_beam_gradient_add(const fz_beam *bm, const double *P, double *gout) {
         G[g - g0][r] = gp->W * gr[r];
     }
     gradient_flush(bm, g0, g1 - g0, (const double(*)[4])G, gout);
+    g0 = g1;
+  }
+}
+
+void fz_beam_directional_add(const fz_beam *bm, const double *P,
+                             const double *V, double *d1, double *d2) {
+  for (int g0 = 0; g0 < bm->ngauss;) {
+    const int g1 = span_end(bm, g0);
+    double G1[SPAN_CHUNK][4], G2[SPAN_CHUNK][4];
+    for (int g = g0; g < g1; ++g) {
+      const fz_gauss_point *gp = &bm->gp[g];
+      double y[4], yd[4], a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
+      strain_vars2(bm, g, P, V, y, yd);
+      if (d2) {
+        fz_strain_density_dir(y, yd, gp->J0, gp->EA, gp->EI, 0.0,
+                              d1 ? a : NULL, b);
+      } else {
+        fz_strain_density_hvp(y, yd, gp->J0, gp->EA, gp->EI, 0.0, a);
+      }
+      for (int r = 0; r < 4; ++r)
+        G1[g - g0][r] = gp->W * a[r];
+      if (d2)
+        for (int r = 0; r < 4; ++r)
+          G2[g - g0][r] = gp->W * b[r];
+    }
+    if (d1)
+      gradient_flush(bm, g0, g1 - g0, (const double(*)[4])G1, d1);
+    if (d2)
+      gradient_flush(bm, g0, g1 - g0, (const double(*)[4])G2, d2);
     g0 = g1;
   }
 }

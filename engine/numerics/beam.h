@@ -78,6 +78,14 @@ double fz_beam_energy(const fz_beam *bm, const double *P);
 /** Add the gradient of the energy to g (2n values). */
 void fz_beam_gradient_add(const fz_beam *bm, const double *P, double *g);
 /**
+ * Along the direction V (2n values): add H V, the Hessian times V, to d1
+ * and D^3 U[V, V], the gradient's second derivative along V, to d2 (either
+ * may be NULL). Computed at the Gauss points in strain space, without
+ * forming a matrix.
+ */
+void fz_beam_directional_add(const fz_beam *bm, const double *P,
+                             const double *V, double *d1, double *d2);
+/**
  * Add the Hessian to H, the beam's coordinates at row/column offset off;
  * the gradient too when g is not NULL.
  */

@@ -162,3 +162,85 @@ void fz_constraint_eval(const fz_constraint *c, const double *q,
     break;
   }
 }
+
+void fz_constraint_d2(const fz_constraint *c, const double *q, size_t body_off,
+                      const double *lambda, const double *qd,
+                      const double *lamd, double *outq, double *outphi) {
+  const int moving = c->body == 1;
+  const size_t ct = body_off + 2;
+  const int p1 = c->s1.p;
+
+  switch (c->type) {
+  case FZ_C_BODY_POINT: {
+    /* Phi = p - X - R(th) r: only th enters nonlinearly, d2Phi/dth2 = R r
+     * and d3Phi/dth3 = R' r. */
+    double Rr[2], dRr[2];
+    const double w = qd[ct];
+    if (!moving)
+      break;
+    rot(q[ct], c->r, Rr);
+    dRr[0] = -Rr[1];
+    dRr[1] = Rr[0];
+    for (int a = 0; a < 2; ++a) {
+      outphi[c->row + a] -= Rr[a] * w * w;
+      outq[ct] -= lambda[c->row + a] * dRr[a] * w * w +
+                  2.0 * lamd[c->row + a] * Rr[a] * w;
+    }
+    break;
+  }
+  case FZ_C_BODY_ORTHO: {
+    /* Phi = sc v . R(th) m with v = p'(u): bilinear in v and R(th) m. */
+    const double *N1 = c->s1.N + (p1 + 1), sc = 1.0 / c->s1.J0;
+    const double w = qd[ct];
+    double Rm[2], dRm[2], v[2], vd[2];
+    if (!moving)
+      break;
+    rot(q[ct], c->r, Rm);
+    dRm[0] = -Rm[1];
+    dRm[1] = Rm[0];
+    site_eval(&c->s1, q, 1, v);
+    site_eval(&c->s1, qd, 1, vd);
+    {
+      const double l = lambda[c->row], ld = lamd[c->row];
+      const double vdRm = vd[0] * Rm[0] + vd[1] * Rm[1];
+      const double vddRm = vd[0] * dRm[0] + vd[1] * dRm[1];
+      const double vRm = v[0] * Rm[0] + v[1] * Rm[1];
+      const double vdRm2 = v[0] * dRm[0] + v[1] * dRm[1];
+      for (int j = 0; j <= p1; ++j)
+        for (int a = 0; a < 2; ++a)
+          outq[site_col(&c->s1, j, a)] +=
+              sc * N1[j] * (l * w * w * Rm[a] - 2.0 * ld * w * dRm[a]);
+      outq[ct] -= l * sc * (-2.0 * w * vdRm - w * w * vdRm2) +
+                  2.0 * ld * sc * (vddRm - w * vRm);
+      outphi[c->row] -= sc * (2.0 * w * vddRm - w * w * vRm);
+    }
+    break;
+  }
+  case FZ_C_ANGLE: {
+    /* Phi bilinear in p' and q': no third derivative. */
+    const int p2 = c->s2.p;
+    const double *N1 = c->s1.N + (p1 + 1), *M1 = c->s2.N + (p2 + 1);
+    const double sc = 1.0 / (c->s1.J0 * c->s2.J0), ld = lamd[c->row];
+    double vd[2], wd[2], gp[2], gq[2];
+    site_eval(&c->s1, qd, 1, vd);
+    site_eval(&c->s2, qd, 1, wd);
+    gp[0] = sc * (c->sa * wd[0] - c->ca * wd[1]);
+    gp[1] = sc * (c->sa * wd[1] + c->ca * wd[0]);
+    gq[0] = sc * (c->sa * vd[0] + c->ca * vd[1]);
+    gq[1] = sc * (c->sa * vd[1] - c->ca * vd[0]);
+    for (int j = 0; j <= p1; ++j)
+      for (int a = 0; a < 2; ++a)
+        outq[site_col(&c->s1, j, a)] -= 2.0 * ld * N1[j] * gp[a];
+    for (int k = 0; k <= p2; ++k)
+      for (int b = 0; b < 2; ++b)
+        outq[site_col(&c->s2, k, b)] -= 2.0 * ld * M1[k] * gq[b];
+    outphi[c->row] -=
+        2.0 * sc *
+        (c->sa * (vd[0] * wd[0] + vd[1] * wd[1]) -
+         c->ca * (vd[0] * wd[1] - vd[1] * wd[0]));
+    break;
+  }
+  default: /* linear in q and theta */
+    break;
+  }
+}

@@ -58,4 +58,15 @@ void fz_constraint_eval(const fz_constraint *c, const double *q,
                         size_t body_off, double theta, const double *lambda,
                         double *phi, const fz_sink *sink);
 
+/*
+ * Second directional derivative along (qd, lamd) of constraint c's part of
+ * the equilibrium residual F = [grad U - Phi_q^T lambda ; -Phi]: adds
+ * -(lambda . D3Phi[qd, qd] + 2 lamd . D2Phi qd) to outq (length of q) and
+ * -D2Phi[qd, qd] to outphi[c->row ...]. Exact, from the constraint's
+ * closed form.
+ */
+void fz_constraint_d2(const fz_constraint *c, const double *q, size_t body_off,
+                      const double *lambda, const double *qd,
+                      const double *lamd, double *outq, double *outphi);
+
 #endif

@@ -13,13 +13,9 @@
 
 struct fz_kkt {
   size_t N, b, W; /* order, bandwidth, band row length 3b + 1 */
-  size_t AW;      /* assembly band row length 2b + 1 */
-  double *asm_;   /* N x AW assembly band (new numbering), zero outside
-                     assembly: row r holds columns r - b .. r + b */
-  size_t *arow;   /* arow[i] + inv[j]: entry (i, j) of the assembly band */
-  fz_mat_ref ref; /* the assembly band as the assembly code sees it */
+  size_t *brow;   /* brow[i] + inv[j]: entry (i, j) in the band */
+  fz_mat_ref ref; /* the band as the assembly code sees it */
   size_t *inv;          /* new index of each original row */
-  size_t *rowptr, *col; /* pattern by original rows (CSR), for apply */
   double *band;         /* N x W: row i holds columns i - b .. i + 2b */
   double *scale;        /* symmetric equilibration D, by new index */
   size_t *perm;         /* perm[new] = old */
@@ -37,23 +33,78 @@ static inline double dmax(double a, double b) {
 /* Band index of (row, col), both in the new ordering. */
 #define BAND(k, i, j) ((i) * (k)->W + (j) + (k)->b - (i))
 
+/* Cuthill-McKee from @p start over the component of @p start: appends to
+ * perm[*tail ...], marking seen. */
+static void cm_from(size_t start, const size_t *ptr, const size_t *adj,
+                    const size_t *deg, char *seen, size_t *perm,
+                    size_t *tail) {
+  size_t head = *tail;
+  perm[(*tail)++] = start;
+  seen[start] = 1;
+  while (head < *tail) {
+    size_t v = perm[head++], first = *tail;
+    for (size_t e = ptr[v]; e < ptr[v + 1]; ++e)
+      if (!seen[adj[e]]) {
+        seen[adj[e]] = 1;
+        perm[(*tail)++] = adj[e];
+      }
+    /* Neighbours in order of increasing degree (insertion sort). */
+    for (size_t a = first + 1; a < *tail; ++a)
+      for (size_t c = a; c > first && deg[perm[c]] < deg[perm[c - 1]]; --c) {
+        size_t tmp = perm[c];
+        perm[c] = perm[c - 1];
+        perm[c - 1] = tmp;
+      }
+  }
+}
+
+/* Bandwidth and profile (sum over rows of the distance to the farthest
+ * neighbour) of the ordering perm[0 .. n) of one component; inv is
+ * scratch. */
+static void band_of(const size_t *perm, size_t n, const size_t *ptr,
+                    const size_t *adj, size_t *inv, size_t *bw,
+                    size_t *profile) {
+  *bw = *profile = 0;
+  for (size_t i = 0; i < n; ++i)
+    inv[perm[i]] = i;
+  for (size_t i = 0; i < n; ++i) {
+    const size_t v = perm[i];
+    size_t far = 0;
+    for (size_t e = ptr[v]; e < ptr[v + 1]; ++e) {
+      const size_t j = inv[adj[e]], d = j > i ? j - i : i - j;
+      far = d > far ? d : far;
+    }
+    *bw = far > *bw ? far : *bw;
+    *profile += far;
+  }
+}
+
+/* Most starting nodes tried per component: the pseudo-peripheral node and
+ * nodes of least degree spread over the component (the cost of the
+ * banded LU grows with the square of the bandwidth; one start is not
+ * always the best: the solid cross's junction and its loop through body 2
+ * make the choice matter). */
+#define RCM_STARTS 8
+
 /* Reverse Cuthill-McKee ordering of the graph given as CSR (ptr, adj). */
 static void rcm(size_t N, const size_t *ptr, const size_t *adj, size_t *perm) {
   size_t *deg = malloc(N * sizeof *deg), *level = malloc(N * sizeof *level);
-  char *seen = calloc(N, 1);
-  size_t head = 0, tail = 0;
+  size_t *trial = malloc(N * sizeof *trial), *inv = malloc(N * sizeof *inv);
+  char *seen = calloc(N, 1), *mark = malloc(N);
+  size_t tail = 0;
   for (size_t i = 0; i < N; ++i)
     deg[i] = ptr[i + 1] - ptr[i];
   while (tail < N) {
-    /* Start a component at an unvisited node of least degree, then move to
-     * the end of a longest BFS path (a pseudo-peripheral node). */
-    size_t start = N;
+    /* The component of an unvisited node of least degree (by BFS), and in
+     * it a pseudo-peripheral node: the end of a longest BFS path. */
+    size_t start = N, ncomp = 0, cands[RCM_STARTS], nc = 0, mindeg;
+    size_t best_bw = (size_t)-1, best_prof = (size_t)-1;
     for (size_t i = 0; i < N; ++i)
       if (!seen[i] && (start == N || deg[i] < deg[start]))
         start = i;
     for (int sweep = 0; sweep < 2; ++sweep) {
       size_t h = 0, t = 0, last = start;
-      char *mark = calloc(N, 1);
+      memset(mark, 0, N);
       level[t++] = start;
       mark[start] = 1;
       while (h < t) {
@@ -65,26 +116,40 @@ static void rcm(size_t N, const size_t *ptr, const size_t *adj, size_t *perm) {
             level[t++] = adj[e];
           }
       }
-      free(mark);
+      ncomp = t;
       start = last;
     }
-    perm[tail++] = start;
-    seen[start] = 1;
-    while (head < tail) {
-      size_t v = perm[head++], first = tail;
-      for (size_t e = ptr[v]; e < ptr[v + 1]; ++e)
-        if (!seen[adj[e]]) {
-          seen[adj[e]] = 1;
-          perm[tail++] = adj[e];
-        }
-      /* Neighbours in order of increasing degree (insertion sort). */
-      for (size_t a = first + 1; a < tail; ++a)
-        for (size_t c = a; c > first && deg[perm[c]] < deg[perm[c - 1]]; --c) {
-          size_t tmp = perm[c];
-          perm[c] = perm[c - 1];
-          perm[c - 1] = tmp;
-        }
+    /* Candidates: the peripheral node, then least-degree nodes of the
+     * component, evenly spread over it. */
+    cands[nc++] = start;
+    mindeg = deg[start];
+    for (size_t i = 0; i < ncomp; ++i)
+      mindeg = deg[level[i]] < mindeg ? deg[level[i]] : mindeg;
+    {
+      size_t nmin = 0, k = 0;
+      for (size_t i = 0; i < ncomp; ++i)
+        nmin += deg[level[i]] == mindeg;
+      for (size_t i = 0; i < ncomp && nc < RCM_STARTS; ++i)
+        if (deg[level[i]] == mindeg && level[i] != start &&
+            (k++ * (RCM_STARTS - 1)) % (nmin > 0 ? nmin : 1) <
+                RCM_STARTS - 1)
+          cands[nc++] = level[i];
     }
+    for (size_t c = 0; c < nc; ++c) {
+      size_t t = 0, bw, prof;
+      for (size_t i = 0; i < ncomp; ++i)
+        seen[level[i]] = 0;
+      cm_from(cands[c], ptr, adj, deg, seen, trial, &t);
+      band_of(trial, t, ptr, adj, inv, &bw, &prof);
+      if (bw < best_bw || (bw == best_bw && prof < best_prof)) {
+        best_bw = bw;
+        best_prof = prof;
+        memcpy(perm + tail, trial, t * sizeof *trial);
+      }
+    }
+    for (size_t i = 0; i < ncomp; ++i)
+      seen[level[i]] = 1;
+    tail += ncomp;
   }
   for (size_t i = 0; i < N / 2; ++i) { /* reverse */
     size_t tmp = perm[i];
@@ -93,7 +158,10 @@ static void rcm(size_t N, const size_t *ptr, const size_t *adj, size_t *perm) {
   }
   free(deg);
   free(level);
+  free(trial);
+  free(inv);
   free(seen);
+  free(mark);
 }
 
 fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col) {
@@ -106,15 +174,13 @@ fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col) {
   adj = malloc((nnz + 1) * sizeof *adj);
   inv = k->inv = malloc(N * sizeof *inv);
   k->perm = malloc(N * sizeof *k->perm);
-  k->col = malloc((nnz + N) * sizeof *k->col);
-  k->rowptr = malloc((N + 1) * sizeof *k->rowptr);
-  k->arow = malloc(N * sizeof *k->arow);
+  k->brow = malloc(N * sizeof *k->brow);
   k->scale = malloc(N * sizeof *k->scale);
   k->piv = malloc(N * sizeof *k->piv);
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
-  if (!ptr || !adj || !inv || !k->perm || !k->col || !k->rowptr ||
-      !k->arow || !k->scale || !k->piv || !k->rpiv || !k->work) {
+  if (!ptr || !adj || !inv || !k->perm ||
+      !k->brow || !k->scale || !k->piv || !k->rpiv || !k->work) {
     free(ptr);
     free(adj);
     fz_kkt_free(k);
@@ -141,53 +207,38 @@ fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col) {
         k->b = d;
     }
   k->W = 3 * k->b + 1;
-  k->AW = 2 * k->b + 1;
   k->band = calloc(N * k->W, sizeof *k->band);
-  k->asm_ = calloc(N * k->AW, sizeof *k->asm_);
   k->last0 = calloc(N, sizeof *k->last0);
   k->last = calloc(N, sizeof *k->last);
   free(ptr);
   free(adj);
-  if (!k->band || !k->asm_ || !k->last0 || !k->last) {
+  if (!k->band || !k->last0 || !k->last) {
     fz_kkt_free(k);
     return NULL;
   }
-  /* Entry (i, j) of the assembly band: row inv[i], column inv[j], i.e.
-   * inv[i] * AW + inv[j] - inv[i] + b. */
+  /* Entry (i, j) in the band: row inv[i], column inv[j], i.e.
+   * BAND(inv[i], inv[j]) = inv[i] * (W - 1) + b + inv[j]. */
   for (size_t i = 0; i < N; ++i)
-    k->arow[i] = inv[i] * (k->AW - 1) + k->b;
-  k->ref.a = k->asm_;
-  k->ref.row = k->arow;
+    k->brow[i] = inv[i] * (k->W - 1) + k->b;
+  k->ref.a = k->band;
+  k->ref.row = k->brow;
   k->ref.col = k->inv;
-  /* The pattern by original rows, the diagonal always kept (a zero
-   * diagonal is still a stored entry), for apply and the structural extent
-   * of each row. */
-  nnz = 0;
+  /* The structural extent of each (new) row: its last column, at least
+   * the diagonal (a zero diagonal is still a stored entry). */
   for (size_t i = 0; i < N; ++i) {
-    int diag = 0;
-    k->rowptr[i] = nnz;
-    for (size_t q = rowptr[i]; q < rowptr[i + 1]; ++q) {
-      k->col[nnz++] = col[q];
-      diag |= col[q] == i;
-    }
-    if (!diag)
-      k->col[nnz++] = i;
-    for (size_t q = k->rowptr[i]; q < nnz; ++q)
-      if (inv[k->col[q]] > k->last0[inv[i]])
-        k->last0[inv[i]] = inv[k->col[q]];
+    k->last0[inv[i]] = inv[i] > k->last0[inv[i]] ? inv[i] : k->last0[inv[i]];
+    for (size_t q = rowptr[i]; q < rowptr[i + 1]; ++q)
+      if (inv[col[q]] > k->last0[inv[i]])
+        k->last0[inv[i]] = inv[col[q]];
   }
-  k->rowptr[N] = nnz;
   return k;
 }
 
 void fz_kkt_free(fz_kkt *k) {
   if (!k)
     return;
-  free(k->asm_);
-  free(k->arow);
+  free(k->brow);
   free(k->inv);
-  free(k->col);
-  free(k->rowptr);
   free(k->band);
   free(k->last0);
   free(k->last);
@@ -200,6 +251,15 @@ void fz_kkt_free(fz_kkt *k) {
 }
 
 const fz_mat_ref *fz_kkt_matrix(fz_kkt *k) {
+  /* Zero what the last factorisation wrote: row r from column r - b to
+   * its extent after pivoting (at least the pattern's), not the whole
+   * band. */
+  const size_t N = k->N, b = k->b, W = k->W;
+  for (size_t r = 0; r < N; ++r) {
+    const size_t end = k->last[r] > k->last0[r] ? k->last[r] : k->last0[r];
+    memset(k->band + r * W, 0, (end + b - r + 1) * sizeof *k->band);
+    k->last[r] = k->last0[r];
+  }
   return &k->ref;
 }
 
@@ -211,20 +271,15 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
   double *B = k->band, umin = HUGE_VAL, umax = 0.0;
 
   double *w1 = k->scale, *w2 = k->work;
-  const size_t AW = k->AW;
-  /* Copy the assembly band into the factor's band (its first 2b + 1
-   * columns of each row), taking the row maxima on the way, and zero it
-   * for the next assembly. */
+  /* Row maxima of the assembled matrix (columns r - b .. r + b of row r;
+   * the fill columns beyond are still zero). */
   for (size_t r = 0; r < N; ++r) {
-    double *dst = B + r * W, *src = k->asm_ + r * AW, mx = 0.0;
-    for (size_t j = 0; j < AW; ++j) {
-      dst[j] = src[j];
-      mx = dmax(mx, fabs(src[j]));
-    }
-    memset(dst + AW, 0, (W - AW) * sizeof *dst);
+    const double *row = B + r * W;
+    double mx = 0.0;
+    for (size_t j = 0; j <= 2 * b; ++j)
+      mx = dmax(mx, fabs(row[j]));
     w1[r] = mx;
   }
-  memset(k->asm_, 0, N * AW * sizeof *k->asm_);
   /* Symmetric equilibration D K D, two Ruiz sweeps: every row and column
    * scaled by the inverse square root of its largest entry, twice. K is
    * symmetric, so row and column maxima agree. The second sweep's maxima
@@ -289,10 +344,11 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
     {
       /* Only the structural extent of the pivot row (tracked through
        * pivoting) is swept, not the whole 2b of the fill bound. */
-      const double *Bc = B + BAND(k, c, 0), rp = k->rpiv[c];
+      /* Rows r and c are distinct: restrict lets the update vectorise. */
+      const double *restrict Bc = B + BAND(k, c, 0), rp = k->rpiv[c];
       const size_t end = k->last[c] < clast ? k->last[c] : clast;
       for (size_t r = c + 1; r <= rlast; ++r) {
-        double *Br = B + BAND(k, r, 0), l = Br[c] * rp;
+        double *restrict Br = B + BAND(k, r, 0), l = Br[c] * rp;
         if (l == 0.0)
           continue;
         Br[c] = l;
@@ -344,17 +400,3 @@ void fz_kkt_solve(fz_kkt *k, double *x) {
     x[k->perm[i]] = y[i] * k->scale[i];
 }
 
-void fz_kkt_apply(const fz_kkt *k, const double *x, double *y) {
-  const size_t N = k->N;
-  for (size_t i = 0; i < N; ++i) {
-    const double *row = k->asm_ + k->arow[i];
-    double s = 0.0;
-    for (size_t e = k->rowptr[i]; e < k->rowptr[i + 1]; ++e)
-      s += row[k->inv[k->col[e]]] * x[k->col[e]];
-    y[i] = s;
-  }
-}
-
-void fz_kkt_clear(fz_kkt *k) {
-  memset(k->asm_, 0, k->N * k->AW * sizeof *k->asm_);
-}

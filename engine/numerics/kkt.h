@@ -22,27 +22,20 @@ typedef struct fz_kkt fz_kkt;
 fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col);
 void fz_kkt_free(fz_kkt *k);
 
-/* The matrix to add entries into before fz_kkt_factor (original
- * numbering). It is all zero on return from fz_kkt_new and fz_kkt_factor;
- * entries outside the pattern must never be written. */
+/* Start an assembly: the matrix is zeroed (the factors of the last
+ * fz_kkt_factor are gone) and entries are added through the returned
+ * reference (original numbering) before fz_kkt_factor; entries outside the
+ * pattern must never be written. */
 const fz_mat_ref *fz_kkt_matrix(fz_kkt *k);
 
 /* Half bandwidth after the ordering. */
 size_t fz_kkt_bandwidth(const fz_kkt *k);
 
-/* Factor (consumes and re-zeroes the assembled matrix). Returns 0, or 1 when it
+/* Factor the assembled matrix in place. Returns 0, or 1 when it
  * is singular to working precision (then *pivot_ratio says how nearly). */
 int fz_kkt_factor(fz_kkt *k, double *pivot_ratio);
 
 /* Solve K x = b in place (b becomes x). */
 void fz_kkt_solve(fz_kkt *k, double *b);
-
-/* y = A x with the matrix A assembled (not the factored one), which is
- * left as it is: the residual of iterative refinement against a matrix
- * that is not factored. */
-void fz_kkt_apply(const fz_kkt *k, const double *x, double *y);
-
-/* Zero the assembled matrix after an assembly that is not factored. */
-void fz_kkt_clear(fz_kkt *k);
 
 #endif

@@ -580,6 +580,49 @@ void fz_model_kkt(const fz_model *m, const double *x, double theta, double *F,
       F[m->ndof + r] = -F[m->ndof + r];
 }
 
+/* Constraint entries times a vector: the constraint part of K v. */
+typedef struct apply_ctx {
+  const double *v;
+  double *out;
+  size_t ndof;
+} apply_ctx;
+
+static void apply_jac(void *ctx, size_t row, size_t col, double val) {
+  apply_ctx *a = ctx;
+  a->out[col] -= val * a->v[a->ndof + row];
+  a->out[a->ndof + row] -= val * a->v[col];
+}
+
+static void apply_hess(void *ctx, size_t i, size_t j, double val) {
+  apply_ctx *a = ctx;
+  a->out[i] -= val * a->v[j];
+}
+
+void fz_model_kkt_dir(const fz_model *m, const double *x, const double *v,
+                      double *d1, double *d2) {
+  const size_t N = m->ndof + m->nc;
+  const double *lambda = x + m->ndof;
+  if (d1)
+    memset(d1, 0, N * sizeof *d1);
+  if (d2)
+    memset(d2, 0, N * sizeof *d2);
+  for (int i = 0; i < m->nsplines; ++i)
+    fz_beam_directional_add(&m->beams[i], x + m->off[i], v + m->off[i],
+                            d1 ? d1 + m->off[i] : NULL,
+                            d2 ? d2 + m->off[i] : NULL);
+  if (d1) {
+    apply_ctx ac = {v, d1, m->ndof};
+    fz_sink sink = {apply_jac, apply_hess, &ac};
+    for (int k = 0; k < m->ncons; ++k)
+      fz_constraint_eval(&m->cons[k], x, m->body_off, 0.0, lambda, NULL,
+                         &sink);
+  }
+  if (d2)
+    for (int k = 0; k < m->ncons; ++k)
+      fz_constraint_d2(&m->cons[k], x, m->body_off, lambda, v, v + m->ndof,
+                       d2, d2 + m->ndof);
+}
+
 void fz_model_spline_point(const fz_model *m, const double *q, int i,
                            double at, double p[2]) {
   const fz_beam *bm = &m->beams[i];
@@ -805,15 +848,20 @@ static void pair_add(pairs *ps, size_t i, size_t j) {
   ps->p[ps->n++][1] = j;
 }
 
+/* The sinks report every basis function of a site, also those that
+ * vanish there (at a spline's end all but one or two do): only non-zero
+ * values count, at states where no value vanishes by accident. */
 static void pattern_jac(void *ctx, size_t row, size_t col, double v) {
   pairs *ps = ctx;
-  (void)v;
+  if (v == 0.0)
+    return;
   pair_add(ps, ps->ndof + row, col);
   pair_add(ps, col, ps->ndof + row);
 }
 
 static void pattern_hess(void *ctx, size_t i, size_t j, double v) {
-  (void)v;
+  if (v == 0.0)
+    return;
   pair_add(ctx, i, j);
   pair_add(ctx, j, i);
 }
@@ -828,10 +876,11 @@ static int cmp_pair(const void *a, const void *b) {
 /* The structural non-zeros of the KKT matrix, both triangles and the
  * diagonal, as CSR, found from the structure alone (no matrix is formed):
  * a beam couples the control points that share a knot span (its stiffness
- * and its mass), the constraints couple what their sink reports at the
- * reference state with unit multipliers (which entries a constraint
- * reports depends on its type and sites, never on the values), and body
- * 2's mass is diagonal. */
+ * and its mass), the constraints couple the non-zero entries their sink
+ * reports at two perturbed states with random multipliers (their zeros
+ * are the basis functions that vanish at a site, whatever the state; a
+ * value that vanishes at one state by accident does not at the other),
+ * and body 2's mass is diagonal. */
 static int kkt_pattern(const fz_model *m, size_t **rowptr_out,
                        size_t **col_out) {
   const size_t n = m->ndof, N = n + m->nc;
@@ -869,13 +918,21 @@ static int kkt_pattern(const fz_model *m, size_t **rowptr_out,
     }
   }
   /* Constraint entries, sorted and unique. */
-  fz_model_reference_state(m, x);
-  for (size_t r = n; r < N; ++r)
-    x[r] = 1.0;
   {
     fz_sink sink = {pattern_jac, pattern_hess, &ps};
-    for (int k = 0; k < m->ncons; ++k)
-      fz_constraint_eval(&m->cons[k], x, m->body_off, 0.0, x + n, NULL, &sink);
+    unsigned long seed = 2385;
+    for (int trial = 0; trial < 2; ++trial) {
+      fz_model_reference_state(m, x);
+      for (size_t r = 0; r < N; ++r) {
+        double u;
+        seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+        u = (double)(seed >> 11) / 9007199254740992.0 - 0.5;
+        x[r] = r < n ? x[r] + 1e-2 * m->lscale * u : 1.0 + u;
+      }
+      for (int k = 0; k < m->ncons; ++k)
+        fz_constraint_eval(&m->cons[k], x, m->body_off, 0.3, x + n, NULL,
+                           &sink);
+    }
   }
   if (ps.failed)
     goto done;

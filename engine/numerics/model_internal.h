@@ -41,6 +41,15 @@ struct fz_model {
 void fz_model_kkt(const fz_model *m, const double *x, double theta, double *F,
                   const fz_mat_ref *K);
 
+/* Along v (length ndof + nc) at x, without forming a matrix: d1 = K(x) v,
+ * the KKT matrix times v, and d2 = D2F(x)[v, v], the residual's second
+ * directional derivative (the drive angle enters F linearly, so a path
+ * direction (v, dtheta) has the same). Either may be NULL; both are
+ * overwritten. Exact to round-off: strain-space jets at the Gauss points,
+ * the constraints' closed forms. */
+void fz_model_kkt_dir(const fz_model *m, const double *x, const double *v,
+                      double *d1, double *d2);
+
 /* Add scale * M into K, both triangles. */
 void fz_model_mass_add(const fz_model *m, double scale, const fz_mat_ref *K);
 /* out += M v (v and out of length ndof). */

@@ -38,17 +38,18 @@
  * the predictor was exact enough to start at the round-off. */
 #define LAM_FLOOR_ANGLE 1e-2
 /* A factorisation within this (scaled) distance of x serves as the one at
- * x for the tangent and x'' once refined against K(x) (one or two sweeps
- * reach round-off: the error shrinks by ~1e4 times the distance a sweep). */
+ * x for the tangent and x'' once refined against K(x) (a sweep shrinks the
+ * error by ~1e4 times the distance: one sweep reaches round-off). */
 #define REUSE_DIST 1e-9
 /* Updates below this that no longer contract are round-off. */
 #define ROUNDOFF_FLOOR 1e-9
-/* Steps (rad along the path) of the central differences of the residual:
- * fourth-order first differences, the accurate product of iterative
- * refinement, and sixth-order second differences, the directional
- * derivative of the tangent stiffness that x'' needs. */
-#define DIFF1_STEP 1e-4
-#define DIFF2_STEP 1.5e-2
+/* Below this ratio of the smallest to the largest equilibrated pivot the
+ * solve with an LU at x itself is refined too (measured: 1e-6 for the
+ * notch hinges at converged settings, 1e-4 to 1e-2 for everything else). */
+#define REFINE_RATIO 1e-4
+/* A tangent corrected by less than this (relative) says the LU's solves
+ * are that accurate: x'' then needs no sweep. */
+#define SWEEP_SKIP 1e-9
 /* Converged points the predictor extrapolates through, at most (a
  * polynomial of degree PRED_POINTS - 1; fewer for short steps, see
  * walk_to). Measured on the paper's and the converged settings: 6 points
@@ -86,7 +87,8 @@ typedef struct walk {
   size_t ndof, nc, N, drive_row;
   double *block; /* every vector below lives in it */
   double *x, *xsave, *F, *dx, *tan;
-  double *xs, *Fp, *Fm, *rhs, *acc; /* derivative scratch, x'' */
+  double *Fp, *Fm;                  /* scratch of the jump test */
+  double *rhs, *acc;                /* right-hand sides; x'' */
   double *xpred;                    /* predicted point of the step */
   fz_kkt *kkt;
   double pivot_ratio; /* of the last failed factorisation */
@@ -95,6 +97,7 @@ typedef struct walk {
   double factor_dist; /* scaled distance of x from the factorised point */
   double last_update; /* scaled norm of the last Newton update */
   double res_force, res_constraint;
+  double newton_res; /* scaled residual of Newton's last iteration */
   int last_iters;
   double lam_floor; /* multipliers below this are round-off */
   double *tan_prev; /* previous tangent, and its angle */
@@ -151,6 +154,8 @@ static void history_push(walk *w, double theta) {
   w->hist_theta[w->nhist++] = theta;
 }
 
+static double scaled_residual(walk *w, const double *F);
+
 /* Assemble K (and F) at x and factor it. */
 static int factor_at(walk *w, double theta, double *F) {
   double t0 = fz_walltime(), t1, ratio;
@@ -194,6 +199,7 @@ static int newton(walk *w, double theta, int *iters) {
     }
     if (!all_finite(w->F, w->N))
       return NEWTON_NAN;
+    w->newton_res = scaled_residual(w, w->F);
     for (size_t i = 0; i < w->N; ++i)
       w->dx[i] = -w->F[i];
     fz_kkt_solve(w->kkt, w->dx);
@@ -231,16 +237,16 @@ static int newton(walk *w, double theta, int *iters) {
   return NEWTON_MAXIT;
 }
 
-/* Residual norms at the current x: unbalanced force relative to the elastic
- * force, and the largest constraint violation. */
-static double residual(walk *w, double theta) {
+/* Residual norms of F at the current x (F need not be evaluated at x:
+ * Newton's is at its last iterate): unbalanced force relative to the
+ * multipliers' share of the balance, and the largest constraint
+ * violation. */
+static double scaled_residual(walk *w, const double *F) {
   double fmaxv = 0.0, gmax = 0.0, cmax = 0.0;
-  fz_model_kkt(w->m, w->x, theta, w->F, NULL);
   for (size_t i = 0; i < w->ndof; ++i)
-    fmaxv = amax(fmaxv, fabs(w->F[i]));
-  /* Elastic force scale: the multipliers' share of the balance. */
+    fmaxv = amax(fmaxv, fabs(F[i]));
   for (size_t i = w->ndof; i < w->N; ++i) {
-    cmax = amax(cmax, fabs(w->F[i]));
+    cmax = amax(cmax, fabs(F[i]));
     gmax = amax(gmax, fabs(w->x[i]));
   }
   w->res_force = fmaxv;
@@ -253,28 +259,10 @@ static double residual(walk *w, double theta) {
                     : fmax(fmaxv, cmax / w->m->lscale);
 }
 
-/* Residual at (x + s v, theta + s dth) into out. */
-static void residual_at(walk *w, double theta, const double *v, double dth,
-                        double s, double *out) {
-  for (size_t i = 0; i < w->N; ++i)
-    w->xs[i] = w->x[i] + s * v[i];
-  fz_model_kkt(w->m, w->xs, theta + s * dth, out, NULL);
-}
-
-/* Directional derivative of the residual along (v, dth), fourth-order
- * central differences of the nonlinear residual: the accurate residual of
- * one sweep of iterative refinement. */
-static void residual_dir(walk *w, double theta, const double *v, double dth,
-                         double *out) {
-  const double h = DIFF1_STEP;
-  residual_at(w, theta, v, dth, h, w->Fp);
-  residual_at(w, theta, v, dth, -h, w->Fm);
-  for (size_t i = 0; i < w->N; ++i)
-    out[i] = 8.0 * (w->Fp[i] - w->Fm[i]);
-  residual_at(w, theta, v, dth, 2.0 * h, w->Fp);
-  residual_at(w, theta, v, dth, -2.0 * h, w->Fm);
-  for (size_t i = 0; i < w->N; ++i)
-    out[i] = (out[i] - (w->Fp[i] - w->Fm[i])) / (12.0 * h);
+/* The same with the residual evaluated at x (for failure messages). */
+static double residual(walk *w, double theta) {
+  fz_model_kkt(w->m, w->x, theta, w->F, NULL);
+  return scaled_residual(w, w->F);
 }
 
 /* Scaled size of v relative to u (positions by the model size, angles and
@@ -292,35 +280,6 @@ static double rel_size_floor(const walk *w, const double *v, const double *u,
     ul = amax(ul, fabs(u[i]));
   }
   return fmax(uq > 0.0 ? nq / uq : nq, ul > 0.0 ? nl / ul : nl);
-}
-
-static double rel_size(const walk *w, const double *v, const double *u) {
-  return rel_size_floor(w, v, u, 0.0);
-}
-
-/* One sweep of iterative refinement of D_(v,dth) F = rhs (the tangent:
- * K t + F_theta = 0, so rhs = 0 and dth = 1; x'': K a = rhs, dth = 0)
- * against the residual-based product, for ill-conditioned matrices,
- * kept only when the correction stands above the
- * round-off of the differences (REFINE_FLOOR): where the factorisation is
- * already accurate (the leaf) the differences would only add noise. */
-#define REFINE_FLOOR 1e-9
-/* Refinement is tried only when the smallest equilibrated pivot is below
- * this fraction of the largest (measured: 1e-6 for the notch hinges at
- * converged settings, 1e-4 to 1e-2 for everything else). */
-#define REFINE_RATIO 1e-4
-static void refine(walk *w, double theta, double *v, const double *rhs,
-                   double dth) {
-  if (w->last_ratio > REFINE_RATIO) {
-    return; /* well-conditioned: the factorisation is accurate enough */
-  }
-  residual_dir(w, theta, v, dth, w->dx);
-  for (size_t i = 0; i < w->N; ++i)
-    w->dx[i] = (rhs ? rhs[i] : 0.0) - w->dx[i];
-  fz_kkt_solve(w->kkt, w->dx);
-  if (rel_size(w, w->dx, v) > REFINE_FLOOR)
-    for (size_t i = 0; i < w->N; ++i)
-      v[i] += w->dx[i];
 }
 
 /* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
@@ -354,113 +313,56 @@ static int restart_predictor(walk *w, double theta) {
   return 0;
 }
 
-/* One sweep of iterative refinement of K(x) v = b, K(x) assembled (not
- * factored) in the KKT workspace and the LU taken at a point within
- * REUSE_DIST of x. A sweep shrinks the error by about the relative change
- * of the matrix (measured up to ~1e4 times the distance: the axial
- * stiffness), so one takes the error of the solve with the near LU, 1e-7
- * to 1e-5, to round-off (measured: a second sweep moves the result by
- * 6e-13 to 8e-11). A correction above EXACT_MAX says the LU was not that
- * close after all: < 0, and the caller factors at x. Used for
- * well-conditioned matrices only: for the others (pivot ratio below
- * REFINE_RATIO) the round-off of b - K v in double is above the LU's error
- * (measured: 1e-6 against 3e-7, notch hinges at converged settings) and the
- * refinement against the nonlinear residual that follows corrects both. */
-#define EXACT_MAX 1e-4
-static int refine_exact(walk *w, double *v, const double *b) {
-  fz_kkt_apply(w->kkt, v, w->dx);
+/* One sweep of iterative refinement of K(x) v = b, with the LU at hand (at
+ * x, or within REUSE_DIST of it) and the product K(x) v computed at the
+ * Gauss points without the matrix (exact to round-off). From an LU within
+ * REUSE_DIST the solve errs by 1e-7 to 1e-5; the sweep takes that to the
+ * round-off of the product. */
+static void refine(walk *w, double *v, const double *b) {
+  fz_model_kkt_dir(w->m, w->x, v, w->dx, NULL);
   for (size_t i = 0; i < w->N; ++i)
     w->dx[i] = b[i] - w->dx[i];
   fz_kkt_solve(w->kkt, w->dx);
   for (size_t i = 0; i < w->N; ++i)
     v[i] += w->dx[i];
-  /* Multipliers that vanish (the leaf's x'' ones: its torque is linear)
-   * are measured against the multipliers' rate at theta = 0. A NaN fails. */
-  return all_finite(w->dx, w->N) &&
-                 rel_size_floor(w, w->dx, v, w->lam_floor / LAM_FLOOR_ANGLE) <=
-                     EXACT_MAX
-             ? 0
-             : -1;
 }
 
-static int curvature(walk *w, double theta, int *exact);
-
-/* Path derivatives for the output, of the order asked for: the tangent
- * at x itself (first order), and x'' (second order). Newton accepted x
- * some updates after its last matrix; unless they were at round-off, the
- * derivatives need the matrix at x: refined against it when the LU is
- * that close (an assembly instead of an assembly and a factorisation),
- * otherwise factored. (This does not touch the path: the next step
- * factors afresh.) */
+/* Path derivatives for the output, of the order asked for: the tangent x'
+ * at x itself, K x' = -F_theta, and x'' from differentiating
+ * K(x(theta)) x' + F_theta = 0 once more, K x'' = -D2F[(x', 1), (x', 1)],
+ * the residual's second directional derivative along the path (exact:
+ * fz_model_kkt_dir). Newton accepted x some updates after its last
+ * matrix: an LU within REUSE_DIST serves with one sweep of refinement,
+ * otherwise x is factored (this does not touch the path: the next step
+ * factors afresh). The time a factorisation takes here is counted as
+ * assembly and linear algebra, the rest as path derivatives. */
 static int derivatives(walk *w, double theta, int order) {
-  double t0 = fz_walltime();
-  int exact = 0; /* K(x) sits assembled in the workspace, not factored */
-  if (w->factor_dist > STALE_UPDATE && w->factor_dist <= REUSE_DIST &&
-      w->last_ratio <= REFINE_RATIO) {
-    /* refine() below, against the residual, takes care of it */
-  } else if (w->factor_dist > STALE_UPDATE && w->factor_dist <= REUSE_DIST) {
-    const double ta = fz_walltime();
-    fz_model_kkt(w->m, w->x, theta, NULL, fz_kkt_matrix(w->kkt));
-    w->st->time_assembly += fz_walltime() - ta;
-    exact = 1;
-  } else if (w->factor_dist > STALE_UPDATE && factor_at(w, theta, NULL)) {
+  const double t0 = fz_walltime();
+  const double other = w->st->time_assembly + w->st->time_linear;
+  int sweep;
+  if (w->factor_dist > REUSE_DIST && factor_at(w, theta, NULL))
     return -1;
-  }
-  drive_rhs(w, w->dtan);
+  sweep = w->factor_dist > STALE_UPDATE || w->last_ratio <= REFINE_RATIO;
+  drive_rhs(w, w->rhs);
+  memcpy(w->dtan, w->rhs, w->N * sizeof *w->rhs);
   fz_kkt_solve(w->kkt, w->dtan);
-  if (exact) {
-    drive_rhs(w, w->Fp);
-    if (refine_exact(w, w->dtan, w->Fp) < 0) {
-      fz_kkt_clear(w->kkt);
-      exact = 0;
-      if (factor_at(w, theta, NULL))
-        return -1;
-      drive_rhs(w, w->dtan);
-      fz_kkt_solve(w->kkt, w->dtan);
-    }
+  /* The tangent's correction measures the LU's error, which x'' (solved
+   * with the same LU) shares: its sweep is skipped where that is below
+   * SWEEP_SKIP. */
+  if (sweep) {
+    refine(w, w->dtan, w->rhs);
+    sweep = rel_size_floor(w, w->dx, w->dtan, 0.0) > SWEEP_SKIP;
   }
-  refine(w, theta, w->dtan, NULL, 1.0);
-  if (order >= 2 && curvature(w, theta, &exact) < 0)
-    return -1;
-  if (exact)
-    fz_kkt_clear(w->kkt);
-  w->st->time_derivs += fz_walltime() - t0;
-  return 0;
-}
-
-/* Second path derivative: differentiating K(x(theta)) x' + F_theta = 0
- * once more gives K x'' = -D2F[(x', 1), (x', 1)], the second directional
- * derivative of the residual along the path, here by second differences
- * extrapolated to zero step (Richardson). */
-static int curvature(walk *w, double theta, int *exact) {
-  /* Sixth-order central second difference:
-   * f'' = [2(f3 + f-3) - 27(f2 + f-2) + 270(f1 + f-1) - 490 f0] / (180 h^2). */
-  static const double c[4] = {-490.0, 270.0, -27.0, 2.0};
-  const double h = DIFF2_STEP;
-  /* w->F is the residual at x: emit() evaluated it before the derivatives,
-   * and nothing since has written it. */
-  for (size_t i = 0; i < w->N; ++i)
-    w->rhs[i] = c[0] * w->F[i];
-  for (int k = 1; k <= 3; ++k) {
-    residual_at(w, theta, w->dtan, 1.0, k * h, w->Fp);
-    residual_at(w, theta, w->dtan, 1.0, -k * h, w->Fm);
+  if (order >= 2) {
+    fz_model_kkt_dir(w->m, w->x, w->dtan, NULL, w->rhs);
     for (size_t i = 0; i < w->N; ++i)
-      w->rhs[i] += c[k] * (w->Fp[i] + w->Fm[i]);
-  }
-  for (size_t i = 0; i < w->N; ++i) {
-    w->rhs[i] = -w->rhs[i] / (180.0 * h * h);
-    w->acc[i] = w->rhs[i];
-  }
-  fz_kkt_solve(w->kkt, w->acc);
-  if (*exact && refine_exact(w, w->acc, w->rhs) < 0) {
-    fz_kkt_clear(w->kkt);
-    *exact = 0;
-    if (factor_at(w, theta, NULL))
-      return -1;
-    memcpy(w->acc, w->rhs, w->N * sizeof *w->acc);
+      w->acc[i] = w->rhs[i] = -w->rhs[i];
     fz_kkt_solve(w->kkt, w->acc);
+    if (sweep)
+      refine(w, w->acc, w->rhs);
   }
-  refine(w, theta, w->acc, w->rhs, 0.0);
+  w->st->time_derivs += fz_walltime() - t0 -
+                        (w->st->time_assembly + w->st->time_linear - other);
   return 0;
 }
 
@@ -641,7 +543,7 @@ static int walk_to(walk *w, double *theta, double target, double *h,
 static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
                 fz_error *err) {
   fz_path_point pt;
-  double res = residual(w, theta);
+  const double res = w->newton_res;
   const int want_freq = (order & FZ_PATH_FREQUENCIES) != 0;
   order &= 3;
   if (order >= 1 && derivatives(w, theta, order) < 0)
@@ -694,14 +596,13 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
                         "bad drive: from %g deg to %g deg every %g deg",
                         drive->from_deg, drive->to_deg, every_deg);
   /* All vectors of the walk in one block, allocated once. */
-  w.block = calloc((13 + PRED_POINTS) * w.N, sizeof *w.block);
+  w.block = calloc((12 + PRED_POINTS) * w.N, sizeof *w.block);
   if (w.block) {
-    double **vec[] = {&w.x,        &w.xsave, &w.F,     &w.dx, &w.tan,
-                      &w.tan_prev, &w.dtan,  &w.xpred, &w.xs, &w.Fp,
-                      &w.Fm,       &w.rhs,   &w.acc};
+    double **vec[] = {&w.x,     &w.xsave, &w.F,  &w.dx, &w.tan, &w.tan_prev,
+                      &w.dtan,  &w.xpred, &w.Fp, &w.Fm, &w.rhs, &w.acc};
     for (size_t i = 0; i < sizeof vec / sizeof vec[0]; ++i)
       *vec[i] = w.block + i * w.N;
-    w.hist = w.block + 13 * w.N;
+    w.hist = w.block + 12 * w.N;
     w.kkt = fz_model_kkt_workspace(m);
     if (w.kkt)
       stats->bandwidth = fz_kkt_bandwidth(w.kkt);

@@ -77,4 +77,132 @@ static inline double fz_strain_density(const double y[4], double J0, double EA,
   return f;
 }
 
+/* Taylor coefficients of a function along a line, f(s) = v + d s + dd s^2
+ * + O(s^3): exact first and second directional derivatives (f' = d,
+ * f'' = 2 dd) by propagating them through the same formulas as the value,
+ * with no step size and no cancellation of differences. */
+typedef struct fz_jet {
+  double v, d, dd;
+} fz_jet;
+
+static inline fz_jet fz_jet_mul(fz_jet a, fz_jet b) {
+  const fz_jet r = {a.v * b.v, a.v * b.d + a.d * b.v,
+                    a.v * b.dd + a.d * b.d + a.dd * b.v};
+  return r;
+}
+static inline fz_jet fz_jet_add(fz_jet a, fz_jet b) {
+  const fz_jet r = {a.v + b.v, a.d + b.d, a.dd + b.dd};
+  return r;
+}
+static inline fz_jet fz_jet_sub(fz_jet a, fz_jet b) {
+  const fz_jet r = {a.v - b.v, a.d - b.d, a.dd - b.dd};
+  return r;
+}
+static inline fz_jet fz_jet_scale(double c, fz_jet a) {
+  const fz_jet r = {c * a.v, c * a.d, c * a.dd};
+  return r;
+}
+static inline fz_jet fz_jet_recip(fz_jet a) {
+  const double v = 1.0 / a.v, d = -a.d * v * v;
+  const fz_jet r = {v, d, -(d * a.d + v * a.dd) * v};
+  return r;
+}
+static inline fz_jet fz_jet_sqrt(fz_jet a) {
+  const double v = sqrt(a.v), d = 0.5 * a.d / v;
+  const fz_jet r = {v, d, 0.5 * (a.dd - d * d) / v};
+  return r;
+}
+
+/* The strain-space gradient g of fz_strain_density along the line
+ * y + s yd: d1 = dg/ds = H yd and d2 = d^2 g / ds^2 = T[yd, yd] (the third
+ * derivative of the energy density, contracted twice) at s = 0, either may
+ * be NULL. The same formulas as the gradient above, in jets. */
+static inline void fz_strain_density_dir(const double y[4],
+                                         const double yd[4], double J0,
+                                         double EA, double EI, double kappa0,
+                                         double d1[4], double d2[4]) {
+  const fz_jet dx = {y[0], yd[0], 0.0}, dy = {y[1], yd[1], 0.0};
+  const fz_jet ex = {y[2], yd[2], 0.0}, ey = {y[3], yd[3], 0.0};
+  const double iJ = 1.0 / J0;
+  const fz_jet a2 = fz_jet_add(fz_jet_mul(dx, dx), fz_jet_mul(dy, dy));
+  const fz_jet a = fz_jet_sqrt(a2), q = fz_jet_recip(a2);
+  const fz_jet ie = fz_jet_scale(iJ, fz_jet_mul(a, q)); /* 1 / (a J0) */
+  const fz_jet one = {1.0, 0.0, 0.0};
+  const fz_jet eps = fz_jet_sub(fz_jet_scale(iJ, a), one);
+  const fz_jet c = fz_jet_sub(fz_jet_mul(dx, ey), fz_jet_mul(dy, ex));
+  const fz_jet s = fz_jet_scale(iJ, q); /* 1 / (J0 a^2) */
+  const fz_jet kap0 = {kappa0, 0.0, 0.0};
+  const fz_jet dk = fz_jet_sub(fz_jet_mul(c, s), kap0);
+  const fz_jet sq = fz_jet_scale(-2.0, fz_jet_mul(s, q));
+  const fz_jet gc[4] = {ey, fz_jet_scale(-1.0, ex), fz_jet_scale(-1.0, dy),
+                        dx};
+  const fz_jet gs[2] = {fz_jet_mul(dx, sq), fz_jet_mul(dy, sq)};
+  const fz_jet ge[2] = {fz_jet_mul(dx, ie), fz_jet_mul(dy, ie)};
+  const fz_jet EIdk = fz_jet_scale(EI, dk), EAeps = fz_jet_scale(EA, eps);
+  for (int i = 0; i < 4; ++i) {
+    fz_jet gk = fz_jet_mul(s, gc[i]), g;
+    if (i < 2)
+      gk = fz_jet_add(gk, fz_jet_mul(c, gs[i]));
+    g = fz_jet_mul(EIdk, gk);
+    if (i < 2)
+      g = fz_jet_add(g, fz_jet_mul(EAeps, ge[i]));
+    if (d1)
+      d1[i] = g.d;
+    if (d2)
+      d2[i] = 2.0 * g.dd;
+  }
+}
+
+/* H yd alone (the first coefficient of the same expansion), with the
+ * second-order terms left out: about half the work of the jets. */
+typedef struct fz_dual {
+  double v, d;
+} fz_dual;
+
+static inline fz_dual fz_dual_mul(fz_dual a, fz_dual b) {
+  const fz_dual r = {a.v * b.v, a.v * b.d + a.d * b.v};
+  return r;
+}
+
+static inline void fz_strain_density_hvp(const double y[4],
+                                         const double yd[4], double J0,
+                                         double EA, double EI, double kappa0,
+                                         double d1[4]) {
+  const double dx = y[0], dy = y[1], ex = y[2], ey = y[3];
+  const double iJ = 1.0 / J0;
+  const double a2 = dx * dx + dy * dy, a2d = 2.0 * (dx * yd[0] + dy * yd[1]);
+  const double a = sqrt(a2), ad = 0.5 * a2d / a;
+  const double q = 1.0 / a2, qd = -a2d * q * q;
+  const fz_dual A = {a, ad}, Q = {q, qd};
+  const fz_dual ie = fz_dual_mul(A, Q); /* times iJ: 1 / (a J0) */
+  const double eps = a * iJ - 1.0, epsd = ad * iJ;
+  const double c = dx * ey - dy * ex,
+               cd = yd[0] * ey + dx * yd[3] - yd[1] * ex - dy * yd[2];
+  const double s = iJ * q, sd = iJ * qd;
+  const double dk = c * s - kappa0, dkd = cd * s + c * sd;
+  const fz_dual S = {s, sd}, C = {c, cd}, DK = {dk, dkd}, E = {eps, epsd};
+  const fz_dual sq = fz_dual_mul(S, Q); /* gs = -2 (dx, dy) s q */
+  const fz_dual gc[4] = {{ey, yd[3]}, {-ex, -yd[2]}, {-dy, -yd[1]},
+                         {dx, yd[0]}};
+  const fz_dual dd[2] = {{dx, yd[0]}, {dy, yd[1]}};
+  for (int i = 0; i < 4; ++i) {
+    fz_dual gk = fz_dual_mul(S, gc[i]), t;
+    double g;
+    if (i < 2) {
+      const fz_dual gs = fz_dual_mul(dd[i], sq);
+      t = fz_dual_mul(C, gs);
+      gk.v += -2.0 * t.v;
+      gk.d += -2.0 * t.d;
+    }
+    t = fz_dual_mul(DK, gk);
+    g = EI * t.d;
+    if (i < 2) {
+      const fz_dual ge = fz_dual_mul(dd[i], ie);
+      const fz_dual u = fz_dual_mul(E, ge);
+      g += EA * iJ * u.d;
+    }
+    d1[i] = g;
+  }
+}
+
 #endif
