@@ -38,9 +38,15 @@ static int on_point(const fz_path_point *pt, void *ctx) {
   return 0;
 }
 
-static int run(const fz_hinge_type *t, const fz_discretization *d, double from,
-               double to, double every, int order, run_data *r, fz_error *err) {
-  const fz_solver_options opt = {FZ_SOLVER_STATIC, 1e-10, 25, 5.0, 0.0, 0.8};
+/* Newton's tolerance of the runs (the scenario default unless a check asks
+ * for another). */
+#define NEWTON_TOL 1e-10
+
+static int run_tol(const fz_hinge_type *t, const fz_discretization *d,
+                   double from, double to, double every, int order,
+                   double newton_tol, run_data *r, fz_error *err) {
+  const fz_solver_options opt = {FZ_SOLVER_STATIC, newton_tol, 25, 5.0, 0.0,
+                                 0.8};
   const fz_drive drive = {from, to, 10.0, FZ_PROFILE_RAMP};
   fz_model *m = fz_model_new(t, NULL, &mat, 1.0, d, err);
   int rc;
@@ -51,6 +57,11 @@ static int run(const fz_hinge_type *t, const fz_discretization *d, double from,
   rc = fz_static_run(m, &opt, &drive, every, order, on_point, r, NULL, err);
   fz_model_free(m);
   return rc;
+}
+
+static int run(const fz_hinge_type *t, const fz_discretization *d, double from,
+               double to, double every, int order, run_data *r, fz_error *err) {
+  return run_tol(t, d, from, to, every, order, NEWTON_TOL, r, err);
 }
 
 /* A leaf whose body-2 reference point is not on the beam (and whose frame
@@ -85,7 +96,7 @@ static const fz_hinge_type leaf_offset = {
     leaf_offset_build};
 
 static void exact_checks(const fz_plugin_entry *pe, const fz_discretization *d,
-                         double tol) {
+                         double tol, double newton_tol) {
   fz_error err = {0};
   static run_data r;
   fz_exact ex;
@@ -95,9 +106,10 @@ static void exact_checks(const fz_plugin_entry *pe, const fz_discretization *d,
   if (!tap_ok(m != NULL, "%s model (%s)", pe->type->name, err.msg))
     return;
   fz_exact_init(&ex, m, 0, A); /* keeps m for the thickness law */
-  if (!tap_ok(run(pe->type, d, 0.0, 90.0, 15.0, 2, &r, &err) == 0,
-              "%s runs with second-order derivatives (%s)", pe->type->name,
-              err.msg)) {
+  if (!tap_ok(run_tol(pe->type, d, 0.0, 90.0, 15.0, 2, newton_tol, &r, &err) ==
+                  0,
+              "%s runs with second-order derivatives, tolerance %.0e (%s)",
+              pe->type->name, newton_tol, err.msg)) {
     fz_model_free(m);
     return;
   }
@@ -166,7 +178,15 @@ int main(void) {
   for (size_t h = 0; h < sizeof single / sizeof single[0]; ++h) {
     const fz_plugin_entry *pe = fz_registry_find(reg, single[h].name);
     if (tap_ok(pe != NULL, "plugin %s found", single[h].name))
-      exact_checks(pe, &single[h].d, single[h].tol);
+      exact_checks(pe, &single[h].d, single[h].tol, NEWTON_TOL);
+  }
+  /* A tighter Newton tolerance must not cost accuracy (it did once: an
+   * elimination order whose LU rounded worse put the circular hinge's
+   * centrodes 6.4e-7 mm off at 1e-13). */
+  for (size_t h = 1; h < sizeof single / sizeof single[0]; ++h) {
+    const fz_plugin_entry *pe = fz_registry_find(reg, single[h].name);
+    if (pe)
+      exact_checks(pe, &single[h].d, single[h].tol, 1e-13);
   }
 
   /* Invariance under the choice of the body-2 reference point. */
