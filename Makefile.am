@@ -123,17 +123,19 @@ TEST_LDADD = libflexzoo.la $(GSL_LIBS) $(LIBM)
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
 	tests/unit/t-numfmt tests/unit/t-quantity tests/unit/t-directional \
+	tests/unit/t-modal \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 tests_unit_t_numfmt_LDADD = $(TEST_LDADD)
 tests_unit_t_quantity_LDADD = $(TEST_LDADD)
 tests_unit_t_directional_LDADD = $(TEST_LDADD)
+tests_unit_t_modal_LDADD = $(TEST_LDADD)
 tests_unit_t_bspline_LDADD = $(TEST_LDADD)
 tests_unit_t_energy_fd_LDADD = $(TEST_LDADD)
 tests_exact_t_single_beam_SOURCES = tests/exact/t-single-beam.c tests/exact.c tests/exact.h
 tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
 tests_exact_t_cross_convergence_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/t-bspline tests/unit/t-energy-fd tests/unit/t-numfmt \
-	tests/unit/t-quantity tests/unit/t-directional \
+	tests/unit/t-quantity tests/unit/t-directional tests/unit/t-modal \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 check_PROGRAMS += tests/exact/t-invariants tests/dynamic/t-dynamic \
 	tests/stress/t-stress
@@ -233,6 +235,11 @@ tests_plugin_hostile_bad_thickness_la_SOURCES = \
 tests_plugin_hostile_bad_thickness_la_LDFLAGS = $(FZ_BROKEN_LDFLAGS)
 tests_plugin_hostile_bad_builder_la_SOURCES = tests/plugin/hostile/bad_builder.c
 tests_plugin_hostile_bad_builder_la_LDFLAGS = $(FZ_BROKEN_LDFLAGS)
+# A probe module: parallel leaves, whose straight path turns unstable.
+check_LTLIBRARIES += tests/plugin/probe/parallel_leaves.la
+tests_plugin_probe_parallel_leaves_la_SOURCES = \
+	tests/plugin/probe/parallel_leaves.c
+tests_plugin_probe_parallel_leaves_la_LDFLAGS = $(FZ_BROKEN_LDFLAGS)
 check_PROGRAMS += tests/plugin/t-hostile
 tests_plugin_t_hostile_LDADD = $(TEST_LDADD)
 TESTS += tests/plugin/t-hostile

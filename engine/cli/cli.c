@@ -310,20 +310,30 @@ static int write_file(const char *dir, const char *name, const char *ext,
                                     const fz_run_result *)) {
   char path[4096];
   FILE *f;
-  int rc;
+  int rc, saved = 0;
   snprintf(path, sizeof path, "%s/%s.%s", dir, name, ext);
   if (!(f = fz_output_open(path))) {
     fprintf(stderr, "flexzoo: cannot write %s: %s\n", path, strerror(errno));
     return -1;
   }
+  /* errno of the first failure: the write, the flush or the close. */
   rc = writer(f, c, res);
-  if (fclose(f) != 0)
-    rc = -1;
-  if (rc < 0) {
-    fprintf(stderr, "flexzoo: writing %s failed%s\n", path,
-            rc == -1 ? " (a requested quantity was not computed)" : "");
-    remove(path);
+  if (rc == FZ_WRITE_IO || fflush(f) != 0) {
+    rc = FZ_WRITE_IO;
+    saved = errno;
   }
+  if (fclose(f) != 0 && rc == 0) {
+    rc = FZ_WRITE_IO;
+    saved = errno;
+  }
+  if (rc == FZ_WRITE_IO)
+    fprintf(stderr, "flexzoo: writing %s: %s\n", path, strerror(saved));
+  else if (rc < 0)
+    fprintf(stderr,
+            "flexzoo: writing %s: a requested quantity was not computed\n",
+            path);
+  if (rc < 0)
+    remove(path);
   return rc;
 }
 

@@ -81,7 +81,6 @@ int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
 /** Free the samples (the struct itself is the caller's). */
 void fz_run_result_clear(fz_run_result *res);
 
-/** CSV: header line, then one row per sample with the requested columns. */
 /**
  * Open @p path to write a fresh file. An existing file is removed first,
  * not truncated: rewriting a file whose blocks the file system has not yet
@@ -92,6 +91,13 @@ void fz_run_result_clear(fz_run_result *res);
  * on failure.
  */
 FILE *fz_output_open(const char *path);
+
+/** CSV: header line, then one row per sample with the requested columns. */
+/** What the writers return: 0, or one of these. */
+enum fz_write_status {
+  FZ_WRITE_IO = -1,          /**< the stream failed; errno says why */
+  FZ_WRITE_NOT_COMPUTED = -2 /**< a requested value is not finite */
+};
 
 int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res);
 /** JSON: the case's settings, what was computed, cost, and the samples. */

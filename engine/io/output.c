@@ -81,15 +81,16 @@ int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res) {
     for (k = 0; k < cols.n; ++k) {
       const double v = value(&res->samples[i], cols.slot[k]);
       if (!isfinite(v))
-        return -1; /* never write a number that was not computed */
+        return FZ_WRITE_NOT_COMPUTED; /* never write a number not computed */
       if (p != row)
         *p++ = ',';
       p += fz_format_g15(v, p);
     }
     *p++ = '\n';
-    fwrite(row, 1, (size_t)(p - row), f);
+    if (fwrite(row, 1, (size_t)(p - row), f) != (size_t)(p - row))
+      return FZ_WRITE_IO;
   }
-  return ferror(f) ? -1 : 0;
+  return ferror(f) ? FZ_WRITE_IO : 0;
 }
 
 static void json_string(FILE *f, const char *s) {
@@ -217,5 +218,5 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
     fputs("\n  ]", f);
   }
   fputs("\n}\n", f);
-  return ferror(f) ? -1 : 0;
+  return ferror(f) ? FZ_WRITE_IO : 0;
 }

@@ -586,14 +586,16 @@ int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
       free(p);
       return -1;
     }
+    errno = 0;
     if (!(f = fz_output_open(path))) {
       fz_error_set(err, -1, "cannot write %s: %s", path, strerror(errno));
       free(p);
       return -1;
     }
     write_script(f, fig, s, outdir, p, n);
-    if (ferror(f) | (fclose(f) != 0)) {
-      fz_error_set(err, -1, "writing %s failed", path);
+    if ((fflush(f) != 0 || ferror(f)) | (fclose(f) != 0)) {
+      fz_error_set(err, -1, "writing %s: %s", path,
+                   errno ? strerror(errno) : "write error");
       remove(path);
       free(p);
       return -1;

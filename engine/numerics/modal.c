@@ -32,7 +32,7 @@ static int cmp_desc(const void *a, const void *b) {
 
 int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
                          double *hz, fz_error *err) {
-  const size_t n = m->ndof, nc = m->nc, N = n + nc;
+  const size_t n = m->ndof, nc = m->nc;
   size_t r = n - nc, k;
   double *J = NULL, *mu = NULL, *nlam = NULL;
   fz_mat_ref mref = {NULL, NULL, NULL};
@@ -46,7 +46,6 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
     return fz_error_set(err, -1, "frequencies need the mass matrix");
   if (nc >= n)
     return fz_error_set(err, -1, "no free degree of freedom to vibrate");
-  (void)N;
   if (n > FZ_MODAL_MAX_DOFS)
     return fz_error_set(err, -1,
                         "natural frequencies use a dense eigensolver, for at "
@@ -89,14 +88,24 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
       gsl_matrix_set(JT, j, i, J[i * n + j]);
   /* Null space of the constraint Jacobian: the last n - nc columns of Q in
    * J^T = Q R. */
-  gsl_linalg_QR_decomp(JT, tau);
-  gsl_linalg_QR_unpack(JT, tau, Q, R);
+  if (gsl_linalg_QR_decomp(JT, tau) != GSL_SUCCESS ||
+      gsl_linalg_QR_unpack(JT, tau, Q, R) != GSL_SUCCESS) {
+    rc = fz_error_set(err, -1,
+                      "modal analysis: the constraint Jacobian has no QR "
+                      "factorisation (non-finite state?)");
+    goto done;
+  }
   {
     gsl_matrix_view Z = gsl_matrix_submatrix(Q, 0, nc, n, r);
-    gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &Z.matrix, Kf, 0.0, T);
-    gsl_blas_dgemm(CblasNoTrans, CblasNoTrans, 1.0, T, &Z.matrix, 0.0, Kr);
-    gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &Z.matrix, Mf, 0.0, T);
-    gsl_blas_dgemm(CblasNoTrans, CblasNoTrans, 1.0, T, &Z.matrix, 0.0, Mr);
+    if (gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &Z.matrix, Kf, 0.0, T) ||
+        gsl_blas_dgemm(CblasNoTrans, CblasNoTrans, 1.0, T, &Z.matrix, 0.0,
+                       Kr) ||
+        gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &Z.matrix, Mf, 0.0, T) ||
+        gsl_blas_dgemm(CblasNoTrans, CblasNoTrans, 1.0, T, &Z.matrix, 0.0,
+                       Mr)) {
+      rc = fz_error_set(err, -1, "modal analysis: reduction failed");
+      goto done;
+    }
   }
   /* M z = mu K z: needs K positive definite (a stable equilibrium). */
   status = gsl_eigen_gensymm(Mr, Kr, eval, ws);

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
@@ -36,6 +38,19 @@ struct fz_builder {
   int have_ref, have_pivot;
   double ref[2], origin[2], pivot[2];
 };
+
+/* GSL's default error handler aborts the process. The library checks the
+ * status of every GSL call instead, so the handler is off from the moment
+ * the library is loaded, for the whole process (it is a process-wide
+ * setting: turning it off and back on around each call would race between
+ * threads). This file is part of every program that builds a model, so
+ * the constructor is always linked in. */
+#if defined(__GNUC__)
+__attribute__((constructor))
+#endif
+static void gsl_handler_off(void) {
+  gsl_set_error_handler_off();
+}
 
 /* ---- builder functions handed to plugins ------------------------------ */
 
@@ -335,6 +350,9 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
   fz_model *m;
   int rc;
 
+#if !defined(__GNUC__)
+  gsl_handler_off(); /* no constructor: at least before the first model */
+#endif
   if (!type || !type->build || !mat || !disc) {
     fz_error_set(err, -1, "fz_model_new: missing argument");
     return NULL;

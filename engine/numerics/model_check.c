@@ -287,14 +287,11 @@ int fz_model_check(const fz_model *m, fz_error *err) {
          *rshare = NULL;
   size_t nnull_c = 0, nnull_r = 0;
   int rc;
-  gsl_error_handler_t *old;
 
   if ((rc = check_quadrature(m, err)) < 0)
     return rc;
   if (nc * ma > CHECK_MAX_ENTRIES)
     return 0;
-  /* GSL must report, not abort, while we use it. */
-  old = gsl_set_error_handler_off();
   q = malloc(nq * sizeof *q);
   J = malloc(nc * nq * sizeof *J);
   A = calloc(ma * nc, sizeof *A);
@@ -388,6 +385,5 @@ done:
   free(B);
   free(cshare);
   free(rshare);
-  gsl_set_error_handler(old);
   return rc;
 }

@@ -48,7 +48,7 @@ at() {
 # scene NAME: write $tmp/NAME.yaml from stdin.
 scene() { cat >"$tmp/$1.yaml"; }
 
-echo "1..43"
+echo "1..46"
 
 # ---------------------------------------------------------------- usage ---
 fz help --help
@@ -447,6 +447,47 @@ fz exact2 run "$tmp/exact.yaml" -o "$tmp/exact"
 ok $? "rerun into the same directory: exit 0, the CSV written anew, identical (exit $rc)"
 [ "$(cat "$tmp/link-target")" = untouched ]
 ok $? "rerun: a symbolic link in the CSV's place is replaced, its target untouched"
+
+# --------------------------------------------------- numerical hygiene ---
+# Natural frequencies at an unstable equilibrium (the probe plugin's
+# parallel leaves, the compressed one buckled): exit 1 with a message,
+# never GSL's abort (exit 134 before).
+scene unstable <<'EOF2'
+flexzoo: 1
+defaults:
+  discretization: {control_points: 12, degree: 4, quadrature: 5, knots: graded}
+  drive: {from: 0, to: 2}
+  output: {every: 1, quantities: [torque, frequencies], plots: false}
+cases:
+  - name: unstable
+    hinge: {plugin: parallel-leaves}
+EOF2
+FLEXZOO_PLUGIN_PATH=$FLEXZOO_PLUGIN_PATH:$FZ_TOP_BUILDDIR/tests/plugin/probe \
+  fz unstable run "$tmp/unstable.yaml" -o "$tmp/unstable"
+[ $rc -eq 1 ] && grep -q "not positive definite" "$tmp/unstable.err" &&
+  grep -q "theta = 1 deg" "$tmp/unstable.err"
+ok $? "frequencies at an unstable equilibrium: exit 1, says where and why (exit $rc)"
+diag "$tmp/unstable.err"
+
+# A file that cannot be written whole (the file size limit: write fails
+# with EFBIG once SIGXFSZ is ignored) says which file and why.
+scene big <<'EOF2'
+flexzoo: 1
+defaults:
+  drive: {from: 0, to: 90}
+  output: {every: 0.5, quantities: [torque, reference_point], plots: false}
+cases:
+  - name: leaf
+    hinge: {plugin: leaf}
+EOF2
+(trap '' XFSZ; ulimit -f 2 && exec "$flexzoo" run "$tmp/big.yaml" -o "$tmp/big") \
+  >"$tmp/big.out" 2>"$tmp/big.err" </dev/null
+rc=$?
+[ $rc -eq 1 ] && grep -q "writing $tmp/big/leaf.csv: File too large" "$tmp/big.err"
+ok $? "a write that fails: exit 1, 'writing FILE: reason' with errno's text (exit $rc)"
+diag "$tmp/big.err"
+! grep -q "not computed" "$tmp/big.err"
+ok $? "a write that fails is not reported as a quantity not computed"
 
 # ------------------------------------------------------------- the paper ---
 fz paper run "$scenarios/paper.yaml" -o "$tmp/paper"
