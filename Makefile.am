@@ -53,7 +53,16 @@ libflexzoo_la_SOURCES =
 libflexzoo_la_LIBADD = libflexzoo_core.la \
 	$(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
 libflexzoo_la_LDFLAGS = $(AM_LDFLAGS) -version-info $(FZ_LT_VERSION) \
-	-export-symbols-regex '^fz_'
+	-export-symbols libflexzoo.sym
+# libflexzoo exports exactly the functions its public headers declare: the
+# list is made from the headers (tests/unit/t-exports.sh checks the result).
+EXTRA_libflexzoo_la_DEPENDENCIES = libflexzoo.sym
+libflexzoo.sym: $(flexzooinclude_HEADERS)
+	$(AM_V_GEN)for h in $(flexzooinclude_HEADERS); do \
+	  sed -n 's/^[A-Za-z][A-Za-z0-9_ ]*[ *]\(fz_[A-Za-z0-9_]*\)(.*/\1/p' \
+	    $(srcdir)/$$h; \
+	done | sort -u >$@.tmp && mv $@.tmp $@
+CLEANFILES += libflexzoo.sym
 
 flexzooincludedir = $(includedir)/flexzoo
 flexzooinclude_HEADERS = \
@@ -120,16 +129,20 @@ AM_TESTS_ENVIRONMENT = \
 noinst_HEADERS += tests/tap.h tests/exact.h
 EXTRA_DIST += tests/tap.sh
 TEST_LDADD = libflexzoo.la $(GSL_LIBS) $(LIBM)
+# Tests of internals link the engine's convenience library (libflexzoo
+# exports only its public API).
+INTERNAL_LDADD = libflexzoo_core.la $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) \
+	$(LIBM)
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
 	tests/unit/t-numfmt tests/unit/t-quantity tests/unit/t-directional \
 	tests/unit/t-modal \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
-tests_unit_t_numfmt_LDADD = $(TEST_LDADD)
+tests_unit_t_numfmt_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_quantity_LDADD = $(TEST_LDADD)
-tests_unit_t_directional_LDADD = $(TEST_LDADD)
+tests_unit_t_directional_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_modal_LDADD = $(TEST_LDADD)
-tests_unit_t_bspline_LDADD = $(TEST_LDADD)
+tests_unit_t_bspline_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_energy_fd_LDADD = $(TEST_LDADD)
 tests_exact_t_single_beam_SOURCES = tests/exact/t-single-beam.c tests/exact.c tests/exact.h
 tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
@@ -192,8 +205,9 @@ TESTS += tests/plugin/t-loader tests/plugin/t-conformance \
 dist_check_SCRIPTS += tests/plugin/t-template.sh
 
 # The layer rule: the numerics include nothing of scenarios, output, plots.
-TESTS += tests/unit/t-layers.sh
-dist_check_SCRIPTS += tests/unit/t-layers.sh
+# The exports: libflexzoo's dynamic symbols are its public headers'.
+TESTS += tests/unit/t-layers.sh tests/unit/t-exports.sh
+dist_check_SCRIPTS += tests/unit/t-layers.sh tests/unit/t-exports.sh
 
 # Golden tests of the real flexzoo binary (tests/cli/t-cli.sh, TAP).
 TESTS += tests/cli/t-cli.sh
