@@ -105,7 +105,7 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
                         const char *file, fz_run_result *res, fz_error *err) {
   const fz_plugin_entry *pe = fz_registry_find(reg, c->plugin);
   fz_model *m;
-  double t0;
+  double t0, w0;
 
   memset(res, 0, sizeof *res);
   if (!pe) {
@@ -130,7 +130,8 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
       fz_case_check_solver(c, file, err) < 0)
     return NULL;
 
-  t0 = fz_cputime();
+  t0 = fz_threadtime();
+  w0 = fz_walltime();
   m = fz_model_new(pe->type, res->params, &c->material, c->depth, &c->disc,
                    err);
   /* Mass matrices exist only where they are needed. */
@@ -141,7 +142,8 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
     fz_model_free(m);
     m = NULL;
   }
-  res->time_build = fz_cputime() - t0;
+  res->time_build = fz_threadtime() - t0;
+  res->wall_build = fz_walltime() - w0;
   if (!m) {
     fz_error_prefix(err, "%.512s:%u:%u: case '%s': ", file, c->hinge_mark.line,
                     c->hinge_mark.col, c->name);
@@ -160,21 +162,23 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
       res->order |
       (fz_quantities_need_modes(c->output.quantities) ? FZ_PATH_FREQUENCIES
                                                        : 0);
-  double t0;
+  double t0, w0;
   collect col;
   int rc;
 
   fz_model_pivot(m, col.pivot);
   col.res = res;
   col.quantities = c->output.quantities;
-  t0 = fz_cputime();
+  t0 = fz_threadtime();
+  w0 = fz_walltime();
   if (res->dynamic)
     rc = fz_dynamic_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
                         on_point, &col, &res->stats, res->energy, err);
   else
     rc = fz_static_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
                        on_point, &col, &res->stats, err);
-  res->time_solve = fz_cputime() - t0;
+  res->time_solve = fz_threadtime() - t0;
+  res->wall_solve = fz_walltime() - w0;
   if (rc < 0) {
     fz_error_prefix(err, "%.512s: case '%s': ", file, c->name);
     return -1;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <flexzoo/flexzoo.h>
@@ -35,6 +36,18 @@ static const char usage_text[] =
     "\n"
     "environment: FLEXZOO_PLUGIN_PATH (colon-separated plugin directories)\n"
     "exit status: 0 ok, 1 scenario or solver error, 2 usage error\n";
+
+/* When main() started (CLOCK_MONOTONIC, s), for the fixed costs in
+ * CASE.json; set once, before anything else runs. */
+static double program_start;
+
+/* CLOCK_MONOTONIC and the process's CPU clock, s. */
+static double clock_s(clockid_t id) {
+  struct timespec ts;
+  return clock_gettime(id, &ts) == 0
+             ? (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec
+             : 0.0;
+}
 
 typedef struct options {
   const char *outdir;
@@ -341,6 +354,7 @@ static int cmd_run(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
   built_cases b = {0};
+  fz_process_times proc;
   int rc, progress = !o->quiet && isatty(STDERR_FILENO), any_plots = 0;
   if (o->nargs != 1)
     return usage_error("run needs one scenario file", NULL);
@@ -359,14 +373,21 @@ static int cmd_run(const options *o) {
     fz_registry_free(r);
     return EXIT_FAIL;
   }
+  /* The fixed costs: everything before the first solve. */
+  proc.start_wall = program_start;
+  proc.startup_wall = clock_s(CLOCK_MONOTONIC) - program_start;
+  proc.startup_cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID);
   for (int i = 0; i < s->ncases && rc == EXIT_OK; ++i) {
     const fz_case *c = &s->cases[i];
     fz_run_result *res = &b.res[i];
     fz_error err = {0};
     if (progress)
       fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
-    if ((!b.models[i] &&
-         !(b.models[i] = fz_case_build(c, r, o->args[0], res, &err))) ||
+    if (!b.models[i])
+      b.models[i] = fz_case_build(c, r, o->args[0], res, &err);
+    if (b.models[i])
+      res->process = proc;
+    if (!b.models[i] ||
         fz_case_solve(c, b.models[i], o->args[0], res, &err) < 0) {
       if (progress)
         fputc('\n', stderr);
@@ -414,7 +435,9 @@ static int cmd_run(const options *o) {
 
 int main(int argc, char **argv) {
   options o;
-  int rc = parse_args(argc, argv, &o);
+  int rc;
+  program_start = clock_s(CLOCK_MONOTONIC);
+  rc = parse_args(argc, argv, &o);
   if (rc != 0)
     return rc < 0 ? EXIT_OK : rc;
   if (strcmp(o.command, "list") == 0)

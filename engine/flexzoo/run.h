@@ -27,15 +27,27 @@ typedef struct fz_sample {
   double v[FZ_SAMPLE_MAX];
 } fz_sample;
 
+/** The fixed costs of the program that runs the cases, for the record in
+ * CASE.json; zero when the program does not say. */
+typedef struct fz_process_times {
+  double start_wall;   /**< CLOCK_MONOTONIC at the program's start, s */
+  double startup_wall; /**< s from the start to the first case: plugins,
+                            scenario, model checks */
+  double startup_cpu;  /**< s CPU of the process by then, loading the
+                            program and its libraries included */
+} fz_process_times;
+
 /** Everything a case run produced. */
 typedef struct fz_run_result {
   fz_sample *samples;
   size_t nsamples, capacity;
   int order;                 /**< path-derivative order computed (0, 1, 2) */
   size_t ndof, nconstraints; /**< size of the model */
-  fz_solver_stats stats;
-  double time_build; /**< s CPU, model build */
-  double time_solve; /**< s CPU, solver walk including invariants */
+  fz_solver_stats stats; /**< its stage times are wall clock */
+  double time_build;     /**< s CPU of the calling thread, model build */
+  double time_solve;     /**< s CPU of the calling thread, the solver's walk
+                              with the quantities */
+  double wall_build, wall_solve; /**< s wall clock of the same */
   char plugin_file[1024];
   const fz_hinge_type *type; /**< the plugin's descriptor */
   double params[64];         /**< parameter values used, table order */
@@ -43,6 +55,7 @@ typedef struct fz_run_result {
   size_t omitted;            /**< dynamic: output points at zero drive rate
                                   (no invariants there), left out */
   double energy[3];          /**< dynamic: drive work, elastic, kinetic, N mm */
+  fz_process_times process;  /**< the program's fixed costs (its business) */
 } fz_run_result;
 
 /**

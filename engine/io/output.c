@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <flexzoo/run.h>
@@ -178,17 +179,49 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
           res->stats.steps, res->stats.rejected, res->stats.iterations,
           res->stats.factorizations);
   json_num(f, res->stats.max_residual);
-  fputs("},\n  \"cpu_time_s\": {\"build\": ", f);
-  json_num(f, res->time_build);
-  fputs(", \"assembly\": ", f);
-  json_num(f, res->stats.time_assembly);
-  fputs(", \"linear_algebra\": ", f);
-  json_num(f, res->stats.time_linear);
-  fputs(", \"path_derivatives\": ", f);
-  json_num(f, res->stats.time_derivs);
-  fputs(", \"solve_total\": ", f);
-  json_num(f, res->time_solve);
-  fputs("}", f);
+  /* Times say what they measure: CPU time of the thread that ran the case,
+   * wall-clock time of the solver's stages (exclusive: a factorisation the
+   * path derivatives need counts as assembly and linear algebra), and the
+   * program's fixed costs, shared by all its cases. */
+  {
+    const fz_solver_stats *st = &res->stats;
+    const double staged = st->time_assembly + st->time_linear + st->time_derivs;
+    const fz_process_times *pr = &res->process;
+    fputs("},\n  \"cpu_time_s\": {\"build\": ", f);
+    json_num(f, res->time_build);
+    fputs(", \"solve\": ", f);
+    json_num(f, res->time_solve);
+    fputs("},\n  \"wall_time_s\": {\"build\": ", f);
+    json_num(f, res->wall_build);
+    fputs(", \"solve\": ", f);
+    json_num(f, res->wall_solve);
+    fputs(", \"solve_assembly\": ", f);
+    json_num(f, st->time_assembly);
+    fputs(", \"solve_linear_algebra\": ", f);
+    json_num(f, st->time_linear);
+    fputs(", \"solve_path_derivatives\": ", f);
+    json_num(f, st->time_derivs);
+    fputs(", \"solve_other\": ", f);
+    json_num(f, res->wall_solve > staged ? res->wall_solve - staged : 0.0);
+    fputs("}", f);
+    if (pr->start_wall > 0.0) {
+      struct timespec ts;
+      double now = 0.0;
+      if (clock_gettime(CLOCK_MONOTONIC, &ts) == 0)
+        now = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+      fputs(",\n  \"process\": {\"startup_wall_s\": ", f);
+      json_num(f, pr->startup_wall);
+      fputs(", \"startup_cpu_s\": ", f);
+      json_num(f, pr->startup_cpu);
+      fputs(", \"wall_s_at_this_file\": ", f);
+      json_num(f, now - pr->start_wall);
+      fputs(", \"cpu_s_at_this_file\": ", f);
+      json_num(f, clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0
+                      ? (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec
+                      : NAN);
+      fputs("}", f);
+    }
+  }
   if (res->dynamic) {
     fprintf(f,
             ",\n  \"dynamic\": {\"rows_omitted_at_zero_drive_rate\": %zu, "

@@ -14,6 +14,9 @@ static double read_clock(clockid_t id) {
 double fz_cputime(void) {
   return read_clock(CLOCK_PROCESS_CPUTIME_ID);
 }
+double fz_threadtime(void) {
+  return read_clock(CLOCK_THREAD_CPUTIME_ID);
+}
 double fz_walltime(void) {
   return read_clock(CLOCK_MONOTONIC);
 }

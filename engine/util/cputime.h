@@ -1,9 +1,10 @@
-/* Clocks for the cost reports: CPU time of the process (totals of a run)
- * and a cheap monotonic clock (per-stage accumulators inside the solver,
- * which are read thousands of times: the process CPU clock is a system
- * call each time). Both in s. */
+/* Clocks for the cost reports, in s: CPU time of the process and of the
+ * calling thread (a case's own cost when cases run in threads), and the
+ * monotonic wall clock (CLOCK_MONOTONIC: per-stage accumulators inside the
+ * solver, read thousands of times, and elapsed times). */
 #ifndef FZ_CPUTIME_H
 #define FZ_CPUTIME_H
 double fz_cputime(void);
+double fz_threadtime(void);
 double fz_walltime(void);
 #endif
