@@ -158,6 +158,11 @@ TESTS += tests/stress/t-stress
 check_PROGRAMS += tests/stress/t-drives
 tests_stress_t_drives_LDADD = $(TEST_LDADD)
 TESTS += tests/stress/t-drives
+# Distinct models in distinct threads, bit-identical to serial.
+check_PROGRAMS += tests/stress/t-threads
+tests_stress_t_threads_CFLAGS = $(AM_CFLAGS) -pthread
+tests_stress_t_threads_LDADD = $(TEST_LDADD) -lpthread
+TESTS += tests/stress/t-threads
 tests_dynamic_t_dynamic_LDADD = $(TEST_LDADD)
 TESTS += tests/dynamic/t-dynamic
 tests_exact_t_invariants_SOURCES = tests/exact/t-invariants.c tests/exact.c tests/exact.h
