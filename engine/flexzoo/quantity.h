@@ -55,8 +55,8 @@ enum fz_quantity_need {
 /** Computes a quantity's columns at a point of the path into @p out
  * (ncolumns values; NaN where the point lacks what it needs). @p pivot is
  * the hinge's ideal pivot, mm. */
-typedef void (*fz_quantity_fill)(const fz_path_point *pt,
-                                 const double pivot[2], double *out);
+typedef void (*fz_quantity_fill)(const fz_path_point *pt, const double pivot[2],
+                                 double *out);
 
 /** One row of the table. */
 typedef struct fz_quantity_info {

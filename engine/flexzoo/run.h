@@ -43,10 +43,10 @@ typedef struct fz_run_result {
   size_t nsamples, capacity;
   int order;                 /**< path-derivative order computed (0, 1, 2) */
   size_t ndof, nconstraints; /**< size of the model */
-  fz_solver_stats stats; /**< its stage times are wall clock */
-  double time_build;     /**< s CPU of the calling thread, model build */
-  double time_solve;     /**< s CPU of the calling thread, the solver's walk
-                              with the quantities */
+  fz_solver_stats stats;     /**< its stage times are wall clock */
+  double time_build;         /**< s CPU of the calling thread, model build */
+  double time_solve;         /**< s CPU of the calling thread, the solver's walk
+                                  with the quantities */
   double wall_build, wall_solve; /**< s wall clock of the same */
   char plugin_file[1024];
   const fz_hinge_type *type; /**< the plugin's descriptor */

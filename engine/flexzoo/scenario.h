@@ -33,10 +33,11 @@ enum fz_format { FZ_FMT_CSV = 1u << 0, FZ_FMT_JSON = 1u << 1 };
 
 /** What to write. */
 typedef struct fz_output {
-  double every_deg;    /**< deg between output rows, > 0 */
-  unsigned quantities; /**< enum fz_quantity mask (flexzoo/quantity.h), non-empty */
-  unsigned formats;    /**< enum fz_format mask, non-empty */
-  int plots;           /**< 0/1 */
+  double every_deg; /**< deg between output rows, > 0 */
+  unsigned
+      quantities; /**< enum fz_quantity mask (flexzoo/quantity.h), non-empty */
+  unsigned formats; /**< enum fz_format mask, non-empty */
+  int plots;        /**< 0/1 */
 } fz_output;
 
 /** A hinge parameter set in the scenario (validated against the plugin later).

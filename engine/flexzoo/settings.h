@@ -31,10 +31,10 @@ enum fz_knots {
 
 /** Discretisation of every beam of a case. */
 typedef struct fz_discretization {
-  int control_points; /**< per spline, > degree */
-  int degree;         /**< B-spline degree p, 2..10 */
-  int quadrature;     /**< Gauss points per knot span, 1..20 */
-  int knots;          /**< enum fz_knots */
+  int control_points;      /**< per spline, > degree */
+  int degree;              /**< B-spline degree p, 2..10 */
+  int quadrature;          /**< Gauss points per knot span, 1..20 */
+  int knots;               /**< enum fz_knots */
   int membrane_quadrature; /**< Gauss points per span for the axial strain
                                 term, 0: the same as quadrature (reduced
                                 integration against membrane locking) */

@@ -34,7 +34,7 @@ typedef struct plotted {
 } plotted;
 
 typedef struct figure {
-  const char *name; /* drawn for a case with a quantity that lists it */
+  const char *name;  /* drawn for a case with a quantity that lists it */
   const char *about; /* the header comment, "# " lines */
   int width, height; /* pixels of the PNG (SVG: the same in points) */
   void (*body)(FILE *f, const struct figure *fig, const plotted *p, size_t n);

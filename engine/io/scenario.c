@@ -602,8 +602,8 @@ static const keydef section_keys[] = {
 static const char *const section_names[] = {"depth", NULL};
 
 static const keydef disc_keys[] = {
-    {"control_points", K_INT, OFF(disc.control_points), R_CLOSED, 3, 10000, NULL,
-     NULL},
+    {"control_points", K_INT, OFF(disc.control_points), R_CLOSED, 3, 10000,
+     NULL, NULL},
     {"degree", K_INT, OFF(disc.degree), R_CLOSED, 2, 10, NULL, NULL},
     {"quadrature", K_INT, OFF(disc.quadrature), R_CLOSED, 1, 20, NULL, NULL},
     {"knots", K_ENUM, OFF(disc.knots), R_NONE, 0, 0, "knots value",
@@ -611,9 +611,9 @@ static const keydef disc_keys[] = {
     {"membrane_quadrature", K_INT, OFF(disc.membrane_quadrature), R_CLOSED, 0,
      20, NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const disc_names[] = {
-    "control_points", "degree", "quadrature", "knots", "membrane_quadrature",
-    NULL};
+static const char *const disc_names[] = {"control_points",      "degree",
+                                         "quadrature",          "knots",
+                                         "membrane_quadrature", NULL};
 
 static const keydef drive_keys[] = {
     {"from", K_REAL, OFF(drive.from_deg), R_CLOSED, -3600, 3600, NULL, NULL},
@@ -635,8 +635,8 @@ static const keydef solver_keys[] = {
     {"rho_inf", K_REAL, OFF(solver.rho_inf), R_CLOSED, 0, 1, NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
 static const char *const solver_names[] = {
-    "kind", "tolerance", "max_iterations", "max_step", "time_step", "rho_inf",
-    NULL};
+    "kind",    "tolerance", "max_iterations", "max_step", "time_step",
+    "rho_inf", NULL};
 
 static const keydef body2_keys[] = {
     {"width", K_REAL, OFF(body2.width), R_CLOSED, 0, 1e9, NULL, NULL},
@@ -644,8 +644,8 @@ static const keydef body2_keys[] = {
     {"mass", K_REAL, OFF(body2.mass), R_CLOSED, 0, 1e9, NULL, NULL},
     {"inertia", K_REAL, OFF(body2.inertia), R_CLOSED, 0, 1e12, NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const body2_names[] = {"width", "height", "mass",
-                                          "inertia", NULL};
+static const char *const body2_names[] = {"width", "height", "mass", "inertia",
+                                          NULL};
 
 static const keydef output_keys[] = {
     {"every", K_REAL, OFF(output.every_deg), R_POS, 0, 0, NULL, NULL},
@@ -658,8 +658,16 @@ static const keydef output_keys[] = {
 static const char *const output_names[] = {"every", "quantities", "formats",
                                            "plots", NULL};
 
-enum { S_MATERIAL, S_SECTION, S_DISC, S_DRIVE, S_SOLVER, S_OUTPUT, S_BODY2,
-       NSECT };
+enum {
+  S_MATERIAL,
+  S_SECTION,
+  S_DISC,
+  S_DRIVE,
+  S_SOLVER,
+  S_OUTPUT,
+  S_BODY2,
+  NSECT
+};
 enum { NKEYMAX = 6 };
 enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1 };
 
@@ -674,11 +682,11 @@ static const sectdef sections[NSECT] = {
 
 static const char *const top_names[] = {"flexzoo", "defaults", "cases", NULL};
 static const char *const defaults_names[] = {
-    "material", "section", "discretization", "drive", "solver", "output",
-    "body2",    NULL};
+    "material", "section", "discretization", "drive",
+    "solver",   "output",  "body2",          NULL};
 static const char *const case_names[] = {
-    "name",   "description", "hinge",  "material", "section", "discretization",
-    "drive",  "solver",      "output", "body2",    NULL};
+    "name",  "description", "hinge",  "material", "section", "discretization",
+    "drive", "solver",      "output", "body2",    NULL};
 static const char *const hinge_names[] = {"plugin", "params", NULL};
 
 /* Mapping walker state: duplicate detection for a fixed key set. */
@@ -1197,7 +1205,6 @@ void fz_case_defaults(fz_case *c) {
   c->output.formats = FZ_FMT_CSV;
   c->output.plots = 1;
 }
-
 
 void fz_scenario_free(fz_scenario *s) {
   if (!s)

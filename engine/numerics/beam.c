@@ -434,9 +434,11 @@ static void gradient_flush(const fz_beam *bm, int g0, int n,
                            const double (*G)[4], double *gout) {
   const int p = bm->p;
   double *out = gout + 2 * bm->gp[g0].first;
-  double sx[FZ_BSPLINE_MAX_DEGREE + 1] = {0}, sy[FZ_BSPLINE_MAX_DEGREE + 1] = {0};
+  double sx[FZ_BSPLINE_MAX_DEGREE + 1] = {0},
+                                    sy[FZ_BSPLINE_MAX_DEGREE + 1] = {0};
   for (int t = 0; t < n; ++t) {
-    const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1), *N2 = N1 + p + 1;
+    const double *N1 = bm->gN + (size_t)(g0 + t) * 2 * (p + 1),
+                 *N2 = N1 + p + 1;
     const double a = G[t][0], b = G[t][1], c = G[t][2], d = G[t][3];
     for (int j = 0; j <= p; ++j) {
       sx[j] += N1[j] * a + N2[j] * c;
@@ -487,8 +489,8 @@ void fz_beam_directional_add(const fz_beam *bm, const double *P,
       double y[4], yd[4], a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
       strain_vars2(bm, g, P, V, y, yd);
       if (d2) {
-        fz_strain_density_dir(y, yd, gp->J0, gp->EA, gp->EI, 0.0,
-                              d1 ? a : NULL, b);
+        fz_strain_density_dir(y, yd, gp->J0, gp->EA, gp->EI, 0.0, d1 ? a : NULL,
+                              b);
       } else {
         fz_strain_density_hvp(y, yd, gp->J0, gp->EA, gp->EI, 0.0, a);
       }
@@ -519,7 +521,8 @@ void fz_beam_hessian_add(const fz_beam *bm, const double *P,
     double G[SPAN_CHUNK][4], v[SPAN_CHUNK][FZ_BSPLINE_MAX_DEGREE + 1][8];
     /* Where the span's rows and columns go (the matrix's index maps, once
      * per span). */
-    size_t ri[2 * (FZ_BSPLINE_MAX_DEGREE + 1)], ci[2 * (FZ_BSPLINE_MAX_DEGREE + 1)];
+    size_t ri[2 * (FZ_BSPLINE_MAX_DEGREE + 1)],
+        ci[2 * (FZ_BSPLINE_MAX_DEGREE + 1)];
     double *const A = H->a;
     for (int r = 0; r < 2 * (p + 1); ++r) {
       const size_t dof = off + 2 * (size_t)bm->gp[g0].first + (size_t)r;

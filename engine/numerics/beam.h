@@ -13,13 +13,13 @@
 
 /** Tabulated data of one quadrature point. */
 typedef struct fz_gauss_point {
-  int first;     /* index of the first non-zero basis function */
-  double J0;     /* |p0'(u)|, mm per unit u */
-  double W;      /* quadrature weight for ds0 (includes J0), mm */
-  double s0;     /* reference arc length, mm */
-  double u;      /* parameter */
+  int first;         /* index of the first non-zero basis function */
+  double J0;         /* |p0'(u)|, mm per unit u */
+  double W;          /* quadrature weight for ds0 (includes J0), mm */
+  double s0;         /* reference arc length, mm */
+  double u;          /* parameter */
   int membrane_only; /* a point of the separate membrane rule */
-  double EA, EI; /* N, N mm^2 */
+  double EA, EI;     /* N, N mm^2 */
 } fz_gauss_point;
 
 typedef struct fz_beam {

@@ -234,10 +234,9 @@ void fz_constraint_d2(const fz_constraint *c, const double *q, size_t body_off,
     for (int k = 0; k <= p2; ++k)
       for (int b = 0; b < 2; ++b)
         outq[site_col(&c->s2, k, b)] -= 2.0 * ld * M1[k] * gq[b];
-    outphi[c->row] -=
-        2.0 * sc *
-        (c->sa * (vd[0] * wd[0] + vd[1] * wd[1]) -
-         c->ca * (vd[0] * wd[1] - vd[1] * wd[0]));
+    outphi[c->row] -= 2.0 * sc *
+                      (c->sa * (vd[0] * wd[0] + vd[1] * wd[1]) -
+                       c->ca * (vd[0] * wd[1] - vd[1] * wd[0]));
     break;
   }
   default: /* linear in q and theta */

@@ -15,10 +15,10 @@ struct fz_kkt {
   size_t N, b, W; /* order, bandwidth, band row length 3b + 1 */
   size_t *brow;   /* brow[i] + inv[j]: entry (i, j) in the band */
   fz_mat_ref ref; /* the band as the assembly code sees it */
-  size_t *inv;          /* new index of each original row */
-  double *band;         /* N x W: row i holds columns i - b .. i + 2b */
-  double *scale;        /* symmetric equilibration D, by new index */
-  size_t *perm;         /* perm[new] = old */
+  size_t *inv;    /* new index of each original row */
+  double *band;   /* N x W: row i holds columns i - b .. i + 2b */
+  double *scale;  /* symmetric equilibration D, by new index */
+  size_t *perm;   /* perm[new] = old */
   size_t *piv;
   double *rpiv; /* reciprocal pivots, for the back-substitution */
   double *work;
@@ -36,8 +36,7 @@ static inline double dmax(double a, double b) {
 /* Cuthill-McKee from @p start over the component of @p start: appends to
  * perm[*tail ...], marking seen. */
 static void cm_from(size_t start, const size_t *ptr, const size_t *adj,
-                    const size_t *deg, char *seen, size_t *perm,
-                    size_t *tail) {
+                    const size_t *deg, char *seen, size_t *perm, size_t *tail) {
   size_t head = *tail;
   perm[(*tail)++] = start;
   seen[start] = 1;
@@ -125,8 +124,7 @@ static void rcm(size_t N, const size_t *ptr, const size_t *adj, size_t *perm) {
         nmin += deg[level[i]] == mindeg;
       for (size_t i = 0; i < ncomp && nc < RCM_STARTS; ++i)
         if (deg[level[i]] == mindeg && level[i] != start &&
-            (k++ * (RCM_STARTS - 1)) % (nmin > 0 ? nmin : 1) <
-                RCM_STARTS - 1)
+            (k++ * (RCM_STARTS - 1)) % (nmin > 0 ? nmin : 1) < RCM_STARTS - 1)
           cands[nc++] = level[i];
     }
     for (size_t c = 0; c < nc; ++c) {
@@ -177,8 +175,8 @@ fz_kkt *fz_kkt_new(size_t N, const size_t *rowptr, const size_t *col) {
   k->piv = malloc(N * sizeof *k->piv);
   k->rpiv = malloc(N * sizeof *k->rpiv);
   k->work = malloc(N * sizeof *k->work);
-  if (!ptr || !adj || !inv || !k->perm ||
-      !k->brow || !k->scale || !k->piv || !k->rpiv || !k->work) {
+  if (!ptr || !adj || !inv || !k->perm || !k->brow || !k->scale || !k->piv ||
+      !k->rpiv || !k->work) {
     free(ptr);
     free(adj);
     fz_kkt_free(k);
@@ -397,4 +395,3 @@ void fz_kkt_solve(fz_kkt *k, double *x) {
   for (size_t i = 0; i < N; ++i)
     x[k->perm[i]] = y[i] * k->scale[i];
 }
-

@@ -66,8 +66,8 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
   Mr = gsl_matrix_alloc(r, r);
   eval = gsl_vector_alloc(r);
   ws = gsl_eigen_gensymm_alloc(r);
-  if (!J || !nlam || !mu || !JT || !Q || !R || !tau || !Kf || !Mf || !T || !Kr ||
-      !Mr || !eval || !ws) {
+  if (!J || !nlam || !mu || !JT || !Q || !R || !tau || !Kf || !Mf || !T ||
+      !Kr || !Mr || !eval || !ws) {
     rc = fz_error_set(err, -1, "out of memory for the modal analysis");
     goto done;
   }

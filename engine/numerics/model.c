@@ -10,9 +10,9 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
+#include "util/error_util.h"
 
 #define MAX_SPLINES 16
 #define MAX_ITEMS 64
@@ -48,7 +48,8 @@ struct fz_builder {
 #if defined(__GNUC__)
 __attribute__((constructor))
 #endif
-static void gsl_handler_off(void) {
+static void
+gsl_handler_off(void) {
   gsl_set_error_handler_off();
 }
 
@@ -85,8 +86,9 @@ static int b_clamp(fz_builder *b, int spline, int end, int body,
   if (end != FZ_START && end != FZ_END)
     return fz_error_set(err, -1, "clamp: end must be FZ_START or FZ_END");
   if (body != FZ_BODY_FIXED && body != FZ_BODY_DRIVEN)
-    return fz_error_set(err, -1, "clamp: body must be FZ_BODY_FIXED or "
-                                 "FZ_BODY_DRIVEN");
+    return fz_error_set(err, -1,
+                        "clamp: body must be FZ_BODY_FIXED or "
+                        "FZ_BODY_DRIVEN");
   if (!edge || !(hypot(edge[0], edge[1]) > 0.0) || !isfinite(edge[0]) ||
       !isfinite(edge[1]))
     return fz_error_set(err, -1, "clamp: edge vector must be non-zero");
@@ -132,8 +134,8 @@ static int b_set_pivot(fz_builder *b, const double point[2], fz_error *err) {
 }
 
 static const fz_builder_api builder_api = {
-    sizeof(fz_builder_api), FZ_PLUGIN_ABI_MINOR, b_add_spline, b_clamp,
-    b_join, b_set_reference_point, b_set_pivot,
+    sizeof(fz_builder_api), FZ_PLUGIN_ABI_MINOR, b_add_spline, b_clamp, b_join,
+    b_set_reference_point,  b_set_pivot,
 };
 
 /* ---- assembly ---------------------------------------------------------- */
@@ -357,7 +359,8 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
     fz_error_set(err, -1, "fz_model_new: missing argument");
     return NULL;
   }
-  if (!(mat->E > 0.0 && isfinite(mat->E)) || !(depth > 0.0 && isfinite(depth))) {
+  if (!(mat->E > 0.0 && isfinite(mat->E)) ||
+      !(depth > 0.0 && isfinite(depth))) {
     fz_error_set(err, -1, "E (%g MPa) and depth (%g mm) must be positive",
                  mat->E, depth);
     return NULL;
@@ -432,11 +435,21 @@ void fz_model_free(fz_model *m) {
   free(m);
 }
 
-size_t fz_model_ndof(const fz_model *m) { return m->ndof; }
-size_t fz_model_nconstraints(const fz_model *m) { return m->nc; }
-int fz_model_spline_count(const fz_model *m) { return m->nsplines; }
-size_t fz_model_spline_offset(const fz_model *m, int i) { return m->off[i]; }
-int fz_model_spline_ncontrol(const fz_model *m, int i) { return m->beams[i].n; }
+size_t fz_model_ndof(const fz_model *m) {
+  return m->ndof;
+}
+size_t fz_model_nconstraints(const fz_model *m) {
+  return m->nc;
+}
+int fz_model_spline_count(const fz_model *m) {
+  return m->nsplines;
+}
+size_t fz_model_spline_offset(const fz_model *m, int i) {
+  return m->off[i];
+}
+int fz_model_spline_ncontrol(const fz_model *m, int i) {
+  return m->beams[i].n;
+}
 double fz_model_spline_length(const fz_model *m, int i) {
   return m->beams[i].L;
 }
@@ -448,7 +461,9 @@ double fz_model_spline_EI(const fz_model *m, int i, double s0) {
   const double t = fz_beam_thickness(bm, s0);
   return bm->E * bm->depth * t * t * t / 12.0;
 }
-double fz_model_length_scale(const fz_model *m) { return m->lscale; }
+double fz_model_length_scale(const fz_model *m) {
+  return m->lscale;
+}
 void fz_model_pivot(const fz_model *m, double p[2]) {
   p[0] = m->pivot[0];
   p[1] = m->pivot[1];
@@ -476,7 +491,8 @@ void fz_model_gradient(const fz_model *m, const double *q, double *g) {
 }
 
 int fz_mat_ref_dense_init(fz_mat_ref *M, double *a, size_t n, size_t ld) {
-  size_t *row = malloc((n + 1) * sizeof *row), *col = malloc((n + 1) * sizeof *col);
+  size_t *row = malloc((n + 1) * sizeof *row),
+         *col = malloc((n + 1) * sizeof *col);
   if (!row || !col) {
     free(row);
     free(col);
@@ -632,17 +648,16 @@ void fz_model_kkt_dir(const fz_model *m, const double *x, const double *v,
     apply_ctx ac = {v, d1, m->ndof};
     fz_sink sink = {apply_jac, apply_hess, &ac};
     for (int k = 0; k < m->ncons; ++k)
-      fz_constraint_eval(&m->cons[k], x, m->body_off, 0.0, lambda, NULL,
-                         &sink);
+      fz_constraint_eval(&m->cons[k], x, m->body_off, 0.0, lambda, NULL, &sink);
   }
   if (d2)
     for (int k = 0; k < m->ncons; ++k)
-      fz_constraint_d2(&m->cons[k], x, m->body_off, lambda, v, v + m->ndof,
-                       d2, d2 + m->ndof);
+      fz_constraint_d2(&m->cons[k], x, m->body_off, lambda, v, v + m->ndof, d2,
+                       d2 + m->ndof);
 }
 
-void fz_model_spline_point(const fz_model *m, const double *q, int i,
-                           double at, double p[2]) {
+void fz_model_spline_point(const fz_model *m, const double *q, int i, double at,
+                           double p[2]) {
   const fz_beam *bm = &m->beams[i];
   double d[3 * (FZ_BSPLINE_MAX_DEGREE + 1)];
   const double u = fz_beam_u_of_fraction(bm, at);
@@ -663,8 +678,7 @@ void fz_model_spline_point(const fz_model *m, const double *q, int i,
   }
 }
 
-void fz_model_reference_point(const fz_model *m, const double *q,
-                              double z[2]) {
+void fz_model_reference_point(const fz_model *m, const double *q, double z[2]) {
   const double X = q[m->body_off], Y = q[m->body_off + 1],
                th = q[m->body_off + 2];
   const double c = cos(th), s = sin(th);
@@ -723,17 +737,15 @@ int fz_model_set_mass(fz_model *m, double density, const fz_body2 *b2,
   double *cv = NULL;
   int rc = 0;
   if (!(density > 0.0 && isfinite(density)))
-    return fz_error_set(err, -1, "density %g t/mm^3 must be positive",
-                        density);
+    return fz_error_set(err, -1, "density %g t/mm^3 must be positive", density);
   /* Body 2: a block of the material, width x height x depth, centred on
    * the frame origin, unless mass and inertia are given. */
-  mass = b2->mass >= 0.0
-             ? b2->mass
-             : density * b2->width * b2->height * m->beams[0].depth;
-  inertia = b2->inertia >= 0.0
-                ? b2->inertia
-                : mass * (b2->width * b2->width + b2->height * b2->height) /
-                      12.0;
+  mass = b2->mass >= 0.0 ? b2->mass
+                         : density * b2->width * b2->height * m->beams[0].depth;
+  inertia =
+      b2->inertia >= 0.0
+          ? b2->inertia
+          : mass * (b2->width * b2->width + b2->height * b2->height) / 12.0;
   if (!isfinite(mass) || !isfinite(inertia))
     return fz_error_set(err, -1, "body 2: non-finite mass or inertia");
   for (int i = 0; i < m->nsplines; ++i) {
@@ -839,7 +851,8 @@ double fz_model_kinetic_energy(const fz_model *m, const double *v) {
   return T;
 }
 
-/* ---- the KKT pattern ------------------------------------------------------ */
+/* ---- the KKT pattern ------------------------------------------------------
+ */
 
 /* Pairs (i, j) of structural non-zeros found through the constraint sink. */
 typedef struct pairs {

@@ -11,17 +11,17 @@
 
 struct fz_model {
   const fz_hinge_type *type;
-  double *params;      /* copy, alive as long as the model (thickness laws) */
+  double *params; /* copy, alive as long as the model (thickness laws) */
   int nsplines;
   fz_beam *beams;
-  size_t *off;         /* offset of each spline's coordinates in q */
-  size_t ndof;         /* splines' coordinates + body 2's (X, Y, th) */
-  size_t body_off;     /* offset of body 2's coordinates */
-  size_t nc;           /* constraint rows, drive last */
+  size_t *off;     /* offset of each spline's coordinates in q */
+  size_t ndof;     /* splines' coordinates + body 2's (X, Y, th) */
+  size_t body_off; /* offset of body 2's coordinates */
+  size_t nc;       /* constraint rows, drive last */
   int ncons;
   fz_constraint *cons;
-  double ref_body[2];  /* body-2 reference point in the body-2 frame */
-  double origin[2];    /* body-2 frame origin in the reference configuration */
+  double ref_body[2]; /* body-2 reference point in the body-2 frame */
+  double origin[2];   /* body-2 frame origin in the reference configuration */
   double pivot[2];
   double lscale;
   /* Mass matrix (dynamic mode and frequencies only): upper triangle and

@@ -20,11 +20,11 @@
 
 #include <flexzoo/solver.h>
 
-#include "util/cputime.h"
-#include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
 #include "path.h"
+#include "util/cputime.h"
+#include "util/error_util.h"
 
 #define DEG (M_PI / 180.0)
 

@@ -11,11 +11,11 @@
 
 #include <flexzoo/solver.h>
 
-#include "util/cputime.h"
-#include "util/error_util.h"
 #include "kkt.h"
 #include "model_internal.h"
 #include "path.h"
+#include "util/cputime.h"
+#include "util/error_util.h"
 
 #define DEG (M_PI / 180.0)
 #define MIN_STEP (1e-9 * DEG)
@@ -87,9 +87,9 @@ typedef struct walk {
   size_t ndof, nc, N, drive_row;
   double *block; /* every vector below lives in it */
   double *x, *xsave, *F, *dx, *tan;
-  double *Fp, *Fm;                  /* scratch of the jump test */
-  double *rhs, *acc;                /* right-hand sides; x'' */
-  double *xpred;                    /* predicted point of the step */
+  double *Fp, *Fm;   /* scratch of the jump test */
+  double *rhs, *acc; /* right-hand sides; x'' */
+  double *xpred;     /* predicted point of the step */
   fz_kkt *kkt;
   double pivot_ratio; /* of the last failed factorisation */
   double tmark;       /* wall clock at the end of the last factorisation */
@@ -361,8 +361,8 @@ static int derivatives(walk *w, double theta, int order) {
     if (sweep)
       refine(w, w->acc, w->rhs);
   }
-  w->st->time_derivs += fz_walltime() - t0 -
-                        (w->st->time_assembly + w->st->time_linear - other);
+  w->st->time_derivs +=
+      fz_walltime() - t0 - (w->st->time_assembly + w->st->time_linear - other);
   return 0;
 }
 
@@ -392,8 +392,8 @@ static void fill_point(walk *w, double theta, int order, int iters, double res,
   const double *t = w->dtan, *a = w->acc;
   const double d1[3] = {t[b], t[b + 1], t[b + 2]};
   const double d2[3] = {a[b], a[b + 1], a[b + 2]};
-  fz_path_point_set(w->m, w->x, theta, order, d1, t[w->ndof + w->drive_row],
-                    d2, pt);
+  fz_path_point_set(w->m, w->x, theta, order, d1, t[w->ndof + w->drive_row], d2,
+                    pt);
   pt->iterations = iters;
   pt->residual = res;
 }
@@ -598,8 +598,8 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
   /* All vectors of the walk in one block, allocated once. */
   w.block = calloc((12 + PRED_POINTS) * w.N, sizeof *w.block);
   if (w.block) {
-    double **vec[] = {&w.x,     &w.xsave, &w.F,  &w.dx, &w.tan, &w.tan_prev,
-                      &w.dtan,  &w.xpred, &w.Fp, &w.Fm, &w.rhs, &w.acc};
+    double **vec[] = {&w.x,    &w.xsave, &w.F,  &w.dx, &w.tan, &w.tan_prev,
+                      &w.dtan, &w.xpred, &w.Fp, &w.Fm, &w.rhs, &w.acc};
     for (size_t i = 0; i < sizeof vec / sizeof vec[0]; ++i)
       *vec[i] = w.block + i * w.N;
     w.hist = w.block + 12 * w.N;

@@ -117,10 +117,10 @@ static inline fz_jet fz_jet_sqrt(fz_jet a) {
  * y + s yd: d1 = dg/ds = H yd and d2 = d^2 g / ds^2 = T[yd, yd] (the third
  * derivative of the energy density, contracted twice) at s = 0, either may
  * be NULL. The same formulas as the gradient above, in jets. */
-static inline void fz_strain_density_dir(const double y[4],
-                                         const double yd[4], double J0,
-                                         double EA, double EI, double kappa0,
-                                         double d1[4], double d2[4]) {
+static inline void fz_strain_density_dir(const double y[4], const double yd[4],
+                                         double J0, double EA, double EI,
+                                         double kappa0, double d1[4],
+                                         double d2[4]) {
   const fz_jet dx = {y[0], yd[0], 0.0}, dy = {y[1], yd[1], 0.0};
   const fz_jet ex = {y[2], yd[2], 0.0}, ey = {y[3], yd[3], 0.0};
   const double iJ = 1.0 / J0;
@@ -134,8 +134,7 @@ static inline void fz_strain_density_dir(const double y[4],
   const fz_jet kap0 = {kappa0, 0.0, 0.0};
   const fz_jet dk = fz_jet_sub(fz_jet_mul(c, s), kap0);
   const fz_jet sq = fz_jet_scale(-2.0, fz_jet_mul(s, q));
-  const fz_jet gc[4] = {ey, fz_jet_scale(-1.0, ex), fz_jet_scale(-1.0, dy),
-                        dx};
+  const fz_jet gc[4] = {ey, fz_jet_scale(-1.0, ex), fz_jet_scale(-1.0, dy), dx};
   const fz_jet gs[2] = {fz_jet_mul(dx, sq), fz_jet_mul(dy, sq)};
   const fz_jet ge[2] = {fz_jet_mul(dx, ie), fz_jet_mul(dy, ie)};
   const fz_jet EIdk = fz_jet_scale(EI, dk), EAeps = fz_jet_scale(EA, eps);
@@ -164,10 +163,9 @@ static inline fz_dual fz_dual_mul(fz_dual a, fz_dual b) {
   return r;
 }
 
-static inline void fz_strain_density_hvp(const double y[4],
-                                         const double yd[4], double J0,
-                                         double EA, double EI, double kappa0,
-                                         double d1[4]) {
+static inline void fz_strain_density_hvp(const double y[4], const double yd[4],
+                                         double J0, double EA, double EI,
+                                         double kappa0, double d1[4]) {
   const double dx = y[0], dy = y[1], ex = y[2], ey = y[3];
   const double iJ = 1.0 / J0;
   const double a2 = dx * dx + dy * dy, a2d = 2.0 * (dx * yd[0] + dy * yd[1]);
@@ -182,8 +180,8 @@ static inline void fz_strain_density_hvp(const double y[4],
   const double dk = c * s - kappa0, dkd = cd * s + c * sd;
   const fz_dual S = {s, sd}, C = {c, cd}, DK = {dk, dkd}, E = {eps, epsd};
   const fz_dual sq = fz_dual_mul(S, Q); /* gs = -2 (dx, dy) s q */
-  const fz_dual gc[4] = {{ey, yd[3]}, {-ex, -yd[2]}, {-dy, -yd[1]},
-                         {dx, yd[0]}};
+  const fz_dual gc[4] = {
+      {ey, yd[3]}, {-ex, -yd[2]}, {-dy, -yd[1]}, {dx, yd[0]}};
   const fz_dual dd[2] = {{dx, yd[0]}, {dy, yd[1]}};
   for (int i = 0; i < 4; ++i) {
     fz_dual gk = fz_dual_mul(S, gc[i]), t;

@@ -45,8 +45,8 @@ static int on_point(const fz_path_point *pt, void *ctx) {
 static int run_tol(const fz_hinge_type *t, const fz_discretization *d,
                    double from, double to, double every, int order,
                    double newton_tol, run_data *r, fz_error *err) {
-  const fz_solver_options opt = {FZ_SOLVER_STATIC, newton_tol, 25, 5.0, 0.0,
-                                 0.8};
+  const fz_solver_options opt = {
+      FZ_SOLVER_STATIC, newton_tol, 25, 5.0, 0.0, 0.8};
   const fz_drive drive = {from, to, 10.0, FZ_PROFILE_RAMP};
   fz_model *m = fz_model_new(t, NULL, &mat, 1.0, d, err);
   int rc;

@@ -32,7 +32,6 @@ static fz_registry *reg;
 static const fz_material mat = {20000.0, 0.45, 1.2e-9};
 static const fz_discretization paper = {6, 3, 4, FZ_KNOTS_UNIFORM};
 
-
 static const fz_hinge_type *hinge(const char *name) {
   const fz_plugin_entry *e = fz_registry_find(reg, name);
   return e ? e->type : NULL;
@@ -262,9 +261,9 @@ static int run_cli(const char *dir, const char *args, const char *errfile) {
   char cmd[3 * PATH_LEN];
   int st;
   tap_sfmt(cmd, sizeof cmd,
-       "FLEXZOO_PLUGIN_PATH='%s' '%s/flexzoo' %s >/dev/null 2>'%s' "
-       "</dev/null",
-       hostile, top, args, errfile);
+           "FLEXZOO_PLUGIN_PATH='%s' '%s/flexzoo' %s >/dev/null 2>'%s' "
+           "</dev/null",
+           hostile, top, args, errfile);
   (void)dir;
   st = system(cmd);
   return st != -1 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;

@@ -112,12 +112,13 @@ static void test_check(void) {
 
   t = good_type();
   t.size = 8;
-  tap_sfmt(want, sizeof want, "descriptor too small (8 bytes, need at least %zu)",
-       need);
+  tap_sfmt(want, sizeof want,
+           "descriptor too small (8 bytes, need at least %zu)", need);
   refused(&t, want, "size 8");
   t.size = need - 1;
-  tap_sfmt(want, sizeof want, "descriptor too small (%zu bytes, need at least %zu)",
-       need - 1, need);
+  tap_sfmt(want, sizeof want,
+           "descriptor too small (%zu bytes, need at least %zu)", need - 1,
+           need);
   refused(&t, want, "size one byte short");
   t.size = need;
   accepted(&t, "size exactly ABI 1.0");
@@ -301,7 +302,8 @@ static void test_load_file(void) {
   err.msg[0] = '\0';
   rc = fz_registry_load_file(r, path, &err);
   tap_sfmt(want, sizeof want,
-       "%s: duplicate hinge name 'leaf' (already loaded from %s)", path, path);
+           "%s: duplicate hinge name 'leaf' (already loaded from %s)", path,
+           path);
   tap_ok(rc < 0, "the same module twice is a duplicate");
   tap_contains(err.msg, want, "duplicate message");
   tap_ok(fz_registry_count(r) == 1, "still one loaded");
@@ -451,7 +453,8 @@ static void test_search_order(void) {
   p = problem_for(r, path);
   tap_ok(p != NULL, "dup_leaf.la is refused");
   tap_sfmt(want, sizeof want,
-       "duplicate hinge name 'leaf' (already loaded from %s/leaf.la)", plugins);
+           "duplicate hinge name 'leaf' (already loaded from %s/leaf.la)",
+           plugins);
   tap_contains(p ? p->reason : NULL, want, "dup_leaf.la reason");
   tap_sfmt(dirslash, sizeof dirslash, "%s/", plugins);
   tap_ok(problems_in(r, dirslash) == 0, "no real plugin refused");
@@ -470,8 +473,8 @@ static void test_search_order(void) {
   tap_sfmt(path, sizeof path, "%s/leaf.la", plugins);
   p = problem_for(r, path);
   tap_sfmt(want, sizeof want,
-       "duplicate hinge name 'leaf' (already loaded from %s/dup_leaf.la)",
-       broken);
+           "duplicate hinge name 'leaf' (already loaded from %s/dup_leaf.la)",
+           broken);
   tap_contains(p ? p->reason : NULL, want, "the real leaf.la is refused");
   e = fz_registry_find(r, "circular");
   tap_ok(e && starts_with(e->file, dirslash),
@@ -508,7 +511,8 @@ static void test_plugin_path(void) {
   char env[3 * PATH_LEN], dirslash[PATH_LEN + 2], file[PATH_LEN + 64];
   fz_registry *r;
 
-  tap_sfmt(env, sizeof env, ":%s/no/such/dir::%s/config.h:%s:", top, top, plugins);
+  tap_sfmt(env, sizeof env, ":%s/no/such/dir::%s/config.h:%s:", top, top,
+           plugins);
   setenv("FLEXZOO_PLUGIN_PATH", env, 1);
   tap_diag("FLEXZOO_PLUGIN_PATH=%s", env);
   r = new_registry();

@@ -91,8 +91,7 @@ int main(void) {
   }
   for (int h = 0; h < NHINGE; ++h)
     ok_serial &= solve(reg, h, &serial[h], msg) == 0 && serial[h].n == NPT;
-  tap_ok(ok_serial, "the five hinges solved serially, 91 points each %s",
-         msg);
+  tap_ok(ok_serial, "the five hinges solved serially, 91 points each %s", msg);
   for (int t = 0; t < NTHREAD; ++t) {
     jobs[t].reg = reg;
     jobs[t].first = t;
@@ -116,8 +115,7 @@ int main(void) {
     int same = 1;
     for (int t = 0; t < started; ++t)
       same &= jobs[t].out[h].n == serial[h].n &&
-              memcmp(jobs[t].out[h].v, serial[h].v,
-                     sizeof serial[h].v) == 0;
+              memcmp(jobs[t].out[h].v, serial[h].v, sizeof serial[h].v) == 0;
     tap_ok(same, "%s: every value of the %d threads bit-identical to serial",
            hinges[h], started);
   }

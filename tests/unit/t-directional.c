@@ -61,8 +61,8 @@ static void check_model(const char *name, const fz_model *m) {
       fz_model_kkt(m, xs, theta, k == 1 ? Fm : Fm2, NULL);
     }
     for (size_t i = 0; i < N; ++i) {
-      const double fd1 = (8.0 * (Fp[i] - Fm[i]) - (Fp2[i] - Fm2[i])) /
-                         (12.0 * h);
+      const double fd1 =
+          (8.0 * (Fp[i] - Fm[i]) - (Fp2[i] - Fm2[i])) / (12.0 * h);
       const double s1 = (Fp[i] - 2.0 * F0[i] + Fm[i]) / (h * h);
       const double s2 = (Fp2[i] - 2.0 * F0[i] + Fm2[i]) / (4.0 * h * h);
       const double fd2 = (4.0 * s1 - s2) / 3.0;
@@ -90,8 +90,10 @@ static void check_model(const char *name, const fz_model *m) {
       ek = fmax(ek, fabs(Kv[i] - d1[i]));
     fz_mat_ref_dense_clear(&ref);
   }
-  tap_ok(ek <= 1e-11 * maxabs(d1, N), "%s: K v against the assembled K (err "
-         "%.2e of %.2e)", name, ek, maxabs(d1, N));
+  tap_ok(ek <= 1e-11 * maxabs(d1, N),
+         "%s: K v against the assembled K (err "
+         "%.2e of %.2e)",
+         name, ek, maxabs(d1, N));
 
   free(x);
   free(v);

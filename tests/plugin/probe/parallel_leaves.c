@@ -17,8 +17,8 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
                origin[2] = {200.0, 0.0}, pivot[2] = {100.0, 0.0};
   for (int k = 0; k < 2; ++k) {
     const double y = k ? -10.0 : 10.0;
-    const fz_spline_spec s = {{50.0, y}, {150.0, y}, NULL, p[0],
-                              k ? "lower" : "upper"};
+    const fz_spline_spec s = {
+        {50.0, y}, {150.0, y}, NULL, p[0], k ? "lower" : "upper"};
     const int id = api->add_spline(b, &s, err);
     int rc;
     if (id < 0)
