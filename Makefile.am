@@ -355,7 +355,7 @@ tests_bench_bench_SOURCES = tests/bench/bench.c tests/exact.c tests/exact.h
 tests_bench_bench_LDADD = $(TEST_LDADD)
 CLEANFILES += tests/bench/bench$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
-	tests/bench/process-time.sh \
+	tests/bench/process-time.sh tests/bench/size-scaling.sh \
 	tests/bench/README.md tests/bench/RESULTS.md
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
@@ -373,3 +373,12 @@ bench-process: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/process-time.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench-process
+# Memory and time against the number of control points (250 to 10 000),
+# about a minute; also part of `make bench`.
+bench-size: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	BENCH='$(abs_top_builddir)/tests/bench/bench$(EXEEXT)' \
+	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \
+	  $(SHELL) $(srcdir)/tests/bench/size-scaling.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-size

@@ -267,7 +267,7 @@ static double residual(walk *w, double theta) {
 
 /* Scaled size of v relative to u (positions by the model size, angles and
  * multipliers by the largest entry of u of their kind, the multipliers'
- * at least lfloor). */
+ * at least lfloor: HUGE_VAL leaves them out). */
 static double rel_size_floor(const walk *w, const double *v, const double *u,
                              double lfloor) {
   double nq = 0.0, uq = 0.0, nl = 0.0, ul = lfloor;
@@ -480,10 +480,12 @@ static int walk_to(walk *w, double *theta, double target, double *h,
         w->Fp[i] = w->x[i] - w->xpred[i];
         w->Fm[i] = w->xpred[i] - w->xsave[i];
       }
-      /* Multipliers measured against their floor, as in Newton's test:
-       * near theta = 0 their round-off is all of them. */
-      const double corr = rel_size_floor(w, w->Fp, w->x, w->lam_floor);
-      if (corr > 0.5 * rel_size_floor(w, w->Fm, w->x, w->lam_floor) &&
+      /* The configuration only: a jump to another branch moves the beams,
+       * while the multipliers of a poor predictor (an ill-conditioned
+       * tangent: the circular hinge at 4000 control points) may be off by
+       * their own size on the same branch. */
+      const double corr = rel_size_floor(w, w->Fp, w->x, HUGE_VAL);
+      if (corr > 0.5 * rel_size_floor(w, w->Fm, w->x, HUGE_VAL) &&
           corr > JUMP_MIN)
         status = NEWTON_JUMPED;
     }

@@ -11,7 +11,11 @@
  *       theta_max_deg"
  *   bench process N CMD [ARGS...]
  *       whole-process cost of CMD: wall and CPU time of N runs (after two
- *       warm-up runs), prints "wall_median_ms wall_min_ms cpu_median_ms"
+ *       warm-up runs), prints "wall_median_ms wall_min_ms cpu_median_ms
+ *       max_rss_mb"
+ *   bench solve N SCENARIO
+ *       in-process CPU time of solving every static case of SCENARIO
+ *       (fz_case_run), median and fastest of N, in ms
  *   bench time FILE CMD [ARGS...]
  *       runs CMD (its output untouched) and writes the CPU time it used
  *       (user + system, s) into FILE
@@ -803,7 +807,7 @@ static int cmd_time(int argc, char **argv) {
 /* Whole-process cost: CMD run N times (after two warm-up runs, output
  * discarded), each timed from fork to exit (wall, CLOCK_MONOTONIC) and by
  * its own rusage (CPU, user + system). Prints "wall_median_ms wall_min_ms
- * cpu_median_ms". */
+ * cpu_median_ms max_rss_mb" (the largest resident set of the runs). */
 static int cmd_process(int argc, char **argv) {
   const int n = argc >= 2 ? atoi(argv[0]) : 0;
   double *wall, *cpu, w, c;
@@ -827,11 +831,67 @@ static int cmd_process(int argc, char **argv) {
   }
   qsort(wall, (size_t)n, sizeof *wall, cmp_double);
   qsort(cpu, (size_t)n, sizeof *cpu, cmp_double);
-  printf("%.2f %.2f %.2f\n", 1e3 * wall[n / 2], 1e3 * wall[0],
-         1e3 * cpu[n / 2]);
+  {
+    struct rusage ru;
+    const double rss =
+        getrusage(RUSAGE_CHILDREN, &ru) == 0 ? (double)ru.ru_maxrss / 1024.0
+                                              : 0.0;
+    printf("%.2f %.2f %.2f %.1f\n", 1e3 * wall[n / 2], 1e3 * wall[0],
+           1e3 * cpu[n / 2], rss);
+  }
   free(wall);
   free(cpu);
   return 0;
+}
+
+/* In-process solve of a scenario: every static case built and solved
+ * (fz_case_run: the model, its check, the walk with the quantities), N
+ * times after one untimed run, CPU time of the whole set. Prints
+ * "median_ms min_ms". The same source builds against any flexzoo since
+ * the case API of its first version, so two builds can be timed side by
+ * side in one session. */
+static int cmd_solve(int argc, char **argv) {
+  const int n = argc >= 2 ? atoi(argv[0]) : 0;
+  fz_error err = {0};
+  fz_registry *reg;
+  fz_scenario *sc;
+  double *t;
+  if (n < 1 || n > 100000) {
+    fprintf(stderr, "usage: bench solve N SCENARIO\n");
+    return 2;
+  }
+  reg = fz_registry_new(&err);
+  if (!reg || fz_registry_scan(reg, &err) < 0 ||
+      !(sc = fz_scenario_load(argv[1], &err))) {
+    fprintf(stderr, "bench solve: %s\n", err.msg);
+    fz_registry_free(reg);
+    return 1;
+  }
+  t = malloc((size_t)n * sizeof *t);
+  for (int k = -1; t && k < n; ++k) {
+    const double t0 = cpu_now();
+    for (int i = 0; i < sc->ncases; ++i) {
+      fz_run_result res;
+      if (sc->cases[i].solver.kind != FZ_SOLVER_STATIC)
+        continue;
+      if (fz_case_run(&sc->cases[i], reg, argv[1], &res, &err) < 0) {
+        fprintf(stderr, "bench solve: %s\n", err.msg);
+        free(t);
+        return 1;
+      }
+      fz_run_result_clear(&res);
+    }
+    if (k >= 0)
+      t[k] = cpu_now() - t0;
+  }
+  if (t) {
+    qsort(t, (size_t)n, sizeof *t, cmp_double);
+    printf("%.2f %.2f\n", 1e3 * t[n / 2], 1e3 * t[0]);
+  }
+  free(t);
+  fz_scenario_free(sc);
+  fz_registry_free(reg);
+  return t ? 0 : 1;
 }
 
 /* -------------------------------------------------------------- report --- */
@@ -1369,6 +1429,8 @@ int main(int argc, char **argv) {
     return cmd_peer(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "process"))
     return cmd_process(argc - 2, argv + 2);
+  if (argc >= 2 && !strcmp(argv[1], "solve"))
+    return cmd_solve(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "time"))
     return cmd_time(argc - 2, argv + 2);
   if (argc >= 2 && !strcmp(argv[1], "report"))

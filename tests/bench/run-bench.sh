@@ -99,5 +99,7 @@ fi
 if [ -n "$flexzoo" ] && [ -x "$flexzoo" ]; then
   echo "whole-process cost of flexzoo run (process-time.sh)..." >&2
   BENCH=$bench FLEXZOO=$flexzoo sh "$here/process-time.sh" "$out" >/dev/null
+  echo "cost against the size of the model (size-scaling.sh)..." >&2
+  BENCH=$bench FLEXZOO=$flexzoo sh "$here/size-scaling.sh" "$out" >/dev/null
 fi
 cat "$out/bench.md"
