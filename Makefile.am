@@ -39,7 +39,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/numerics/constraint.c engine/numerics/constraint.h \
 	engine/numerics/model.c engine/numerics/model_internal.h \
 	engine/numerics/model_check.c \
-	engine/numerics/kkt.c engine/numerics/kkt.h \
+	engine/numerics/kkt.c engine/numerics/kkt.h engine/numerics/matref.h \
 	engine/numerics/path.c engine/numerics/path.h \
 	engine/numerics/solver_static.c \
 	engine/numerics/solver_dynamic.c \
