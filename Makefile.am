@@ -48,7 +48,10 @@ libflexzoo_core_la_SOURCES = \
 	engine/io/scenario.c \
 	engine/io/output.c \
 	engine/io/numfmt.c engine/io/numfmt.h \
-	engine/io/plot.c
+	engine/io/plot.c \
+	engine/io/json.c engine/io/json.h \
+	engine/io/outdir.c \
+	engine/util/sha256.c engine/util/sha256.h
 libflexzoo_la_SOURCES =
 libflexzoo_la_LIBADD = libflexzoo_core.la \
 	$(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) $(LIBM)
@@ -76,7 +79,8 @@ flexzooinclude_HEADERS = \
 	engine/flexzoo/solver.h \
 	engine/flexzoo/invariants.h \
 	engine/flexzoo/run.h \
-	engine/flexzoo/plot.h
+	engine/flexzoo/plot.h \
+	engine/flexzoo/outdir.h
 
 pkgconfig_DATA = flexzoo.pc
 

@@ -2,6 +2,7 @@
 #include <config.h>
 
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <flexzoo/flexzoo.h>
+#include <flexzoo/outdir.h>
 
 enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2 };
 
@@ -28,7 +30,10 @@ static const char usage_text[] =
     "DIR/CASE.json\n"
     "\n"
     "options:\n"
-    "  -o, --output DIR     output directory for run (default: out)\n"
+    "  -o, --output DIR     output directory for run (default: out); never\n"
+    "                       a symbolic link, locked while a run uses it\n"
+    "  --clean              remove files of an earlier run in DIR that this\n"
+    "                       run did not write again (the manifest's stale)\n"
     "  --plugin-dir DIR     search DIR for plugins first (repeatable)\n"
     "  -q, --quiet          no progress messages\n"
     "  -h, --help           this text\n"
@@ -52,7 +57,7 @@ static double clock_s(clockid_t id) {
 typedef struct options {
   const char *outdir;
   const char *dirs[32];
-  int ndirs, quiet;
+  int ndirs, quiet, clean;
   const char *command;
   const char *args[8];
   int nargs;
@@ -80,6 +85,8 @@ static int parse_args(int argc, char **argv, options *o) {
     }
     if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
       o->quiet = 1;
+    } else if (strcmp(a, "--clean") == 0) {
+      o->clean = 1;
     } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0 ||
                strcmp(a, "--plugin-dir") == 0) {
       if (i + 1 >= argc)
@@ -108,6 +115,8 @@ static int parse_args(int argc, char **argv, options *o) {
   }
   if (!o->command)
     return usage_error("no command given", NULL);
+  if (!*o->outdir)
+    return usage_error("the output directory (-o) must not be empty", NULL);
   return 0;
 }
 
@@ -299,62 +308,106 @@ static int cmd_check(const options *o) {
   return rc;
 }
 
-/* mkdir -p */
-static int make_dirs(const char *path) {
-  char buf[4096];
-  size_t n = strlen(path);
-  if (n == 0 || n >= sizeof buf)
-    return -1;
-  memcpy(buf, path, n + 1);
-  for (size_t i = 1; i <= n; ++i)
-    if (buf[i] == '/' || buf[i] == '\0') {
-      const char saved = buf[i];
-      buf[i] = '\0';
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return -1;
-      buf[i] = saved;
-    }
-  return 0;
+/* ------------------------------------------------------------- run --- */
+
+/* The output directory and gnuplot's PID, for the interrupt handler: the
+ * only state it touches, through async-signal-safe calls. */
+static fz_outdir *volatile signal_dir;
+static volatile sig_atomic_t signal_child;
+
+/* SIGINT, SIGTERM, SIGHUP while running: temporaries removed, gnuplot
+ * stopped, then the process dies of the signal (exit status 128 + signal
+ * to the shell: 130, 143). The manifest stays as last written, without
+ * "complete". */
+static void on_signal(int sig) {
+  if (signal_child > 0)
+    kill((pid_t)signal_child, SIGTERM);
+  fz_outdir_abort_temporaries(signal_dir);
+  signal(sig, SIG_DFL);
+  raise(sig);
 }
 
-static int write_file(const char *dir, const char *name, const char *ext,
+static void catch_signals(fz_outdir *d) {
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction sa;
+  signal_dir = d;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = d ? on_signal : SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; ++i)
+    sigaddset(&sa.sa_mask, sigs[i]);
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; ++i)
+    sigaction(sigs[i], &sa, NULL);
+}
+
+/* Write CASE.EXT whole through the output directory; 0, or -1 with the
+ * message printed. */
+static int write_file(fz_outdir *d, const char *name, const char *ext,
                       const fz_case *c, const fz_run_result *res,
                       int (*writer)(FILE *, const fz_case *,
                                     const fz_run_result *)) {
-  char path[4096];
-  FILE *f;
-  int rc, saved = 0;
-  snprintf(path, sizeof path, "%s/%s.%s", dir, name, ext);
-  if (!(f = fz_output_open(path))) {
-    fprintf(stderr, "flexzoo: cannot write %s: %s\n", path, strerror(errno));
+  char file[FZ_NAME_MAX + 8];
+  fz_error err = {0};
+  fz_outfile *f;
+  int rc;
+  snprintf(file, sizeof file, "%s.%s", name, ext);
+  if (!(f = fz_outfile_create(d, file, &err))) {
+    fprintf(stderr, "flexzoo: %s\n", err.msg);
     return -1;
   }
-  /* errno of the first failure: the write, the flush or the close. */
-  rc = writer(f, c, res);
-  if (rc == FZ_WRITE_IO || fflush(f) != 0) {
-    rc = FZ_WRITE_IO;
-    saved = errno;
-  }
-  if (fclose(f) != 0 && rc == 0) {
-    rc = FZ_WRITE_IO;
-    saved = errno;
-  }
-  if (rc == FZ_WRITE_IO)
-    fprintf(stderr, "flexzoo: writing %s: %s\n", path, strerror(saved));
-  else if (rc < 0)
+  errno = 0;
+  rc = writer(fz_outfile_stream(f), c, res);
+  if (rc == FZ_WRITE_NOT_COMPUTED) {
+    fz_outfile_abort(f);
     fprintf(stderr,
-            "flexzoo: writing %s: a requested quantity was not computed\n",
-            path);
-  if (rc < 0)
-    remove(path);
-  return rc;
+            "flexzoo: writing %s/%s: a requested quantity was not "
+            "computed\n",
+            fz_outdir_path(d), file);
+    return -1;
+  }
+  /* CASE.json holds the rows only when the formats list json. */
+  fz_outfile_set_rows(f, strcmp(ext, "json") != 0 ||
+                                 (c->output.formats & FZ_FMT_JSON)
+                             ? (long)res->nsamples
+                             : -1);
+  if (fz_outfile_commit(f, &err) < 0) {
+    fprintf(stderr, "flexzoo: %s\n", err.msg);
+    return -1;
+  }
+  return 0;
+}
+
+/* A case that failed leaves no earlier file of its name. */
+static void remove_case_files(fz_outdir *d, const fz_case *c) {
+  static const char *const ext[] = {"csv", "json"};
+  for (size_t k = 0; k < sizeof ext / sizeof ext[0]; ++k) {
+    char file[FZ_NAME_MAX + 8];
+    fz_error err = {0};
+    snprintf(file, sizeof file, "%s.%s", c->name, ext[k]);
+    if (fz_outdir_remove(d, file, &err) < 0)
+      fprintf(stderr, "flexzoo: %s\n", err.msg);
+  }
+}
+
+static int write_manifest(fz_outdir *d, const fz_manifest_info *info,
+                          int complete) {
+  fz_error err = {0};
+  if (fz_outdir_manifest(d, info, complete, &err) < 0) {
+    fprintf(stderr, "flexzoo: %s\n", err.msg);
+    return -1;
+  }
+  return 0;
 }
 
 static int cmd_run(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
+  fz_outdir *d;
   built_cases b = {0};
   fz_process_times proc;
+  fz_manifest_info info;
+  fz_error derr = {0};
+  char sha[65];
   int rc, progress = !o->quiet && isatty(STDERR_FILENO), any_plots = 0;
   if (o->nargs != 1)
     return usage_error("run needs one scenario file", NULL);
@@ -365,14 +418,22 @@ static int cmd_run(const options *o) {
     fz_registry_free(r);
     return rc;
   }
-  if (make_dirs(o->outdir) < 0) {
-    fprintf(stderr, "flexzoo: cannot create output directory %s: %s\n",
-            o->outdir, strerror(errno));
+  /* The output directory before anything is solved: a link, a file in
+   * its place or another run holding it stop the run here. */
+  if (!(d = fz_outdir_open(o->outdir, &derr))) {
+    fprintf(stderr, "flexzoo: %s\n", derr.msg);
     built_free(&b);
     fz_scenario_free(s);
     fz_registry_free(r);
     return EXIT_FAIL;
   }
+  catch_signals(d);
+  memset(&info, 0, sizeof info);
+  info.scenario = o->args[0];
+  info.scenario_sha256 =
+      fz_sha256_file(o->args[0], sha, &derr) == 0 ? sha : NULL;
+  if (write_manifest(d, &info, 0) < 0)
+    rc = EXIT_FAIL;
   /* The fixed costs: everything before the first solve. */
   proc.start_wall = program_start;
   proc.startup_wall = clock_s(CLOCK_MONOTONIC) - program_start;
@@ -398,11 +459,17 @@ static int cmd_run(const options *o) {
         fprintf(stderr, " %zu rows, %.3g s CPU\n", res->nsamples,
                 res->time_build + res->time_solve);
       if (((c->output.formats & FZ_FMT_CSV) &&
-           write_file(o->outdir, c->name, "csv", c, res, fz_write_csv) < 0) ||
-          write_file(o->outdir, c->name, "json", c, res, fz_write_json) < 0)
+           write_file(d, c->name, "csv", c, res, fz_write_csv) < 0) ||
+          write_file(d, c->name, "json", c, res, fz_write_json) < 0)
         rc = EXIT_FAIL;
       any_plots |= c->output.plots;
     }
+    if (rc != EXIT_OK) {
+      remove_case_files(d, c);
+      if (info.nfailed < (int)(sizeof info.failed / sizeof info.failed[0]))
+        info.failed[info.nfailed++] = c->name;
+    }
+    write_manifest(d, &info, 0);
     /* Done with this case: its memory goes before the next one runs. */
     fz_model_free(b.models[i]);
     b.models[i] = NULL;
@@ -412,9 +479,9 @@ static int cmd_run(const options *o) {
   if (rc == EXIT_OK && any_plots) {
     /* Scripts first (they need only the CSVs), then the pictures. */
     fz_error err = {0};
-    const int n = fz_plot_write_scripts(s, o->outdir, &err);
+    const int n = fz_plot_write_scripts(s, d, &err);
     if (n < 0 || (n > 0 && FZ_GNUPLOT[0] &&
-                  fz_plot_render(o->outdir, FZ_GNUPLOT, &err) < 0)) {
+                  fz_plot_render(d, FZ_GNUPLOT, &signal_child, &err) < 0)) {
       fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
       rc = EXIT_FAIL;
     } else if (n == 0 && !o->quiet) {
@@ -428,6 +495,38 @@ static int cmd_run(const options *o) {
               o->outdir);
     }
   }
+  /* Files of an earlier run that this one did not write again. */
+  {
+    const size_t nstale = fz_outdir_stale_count(d);
+    if (nstale && o->clean) {
+      size_t removed = 0;
+      for (size_t k = 0; k < nstale; ++k) {
+        fz_error err = {0};
+        if (fz_outdir_remove(d, fz_outdir_stale(d, k), &err) == 0)
+          ++removed;
+        else
+          fprintf(stderr, "flexzoo: %s\n", err.msg);
+      }
+      fz_outdir_forget_stale(d);
+      if (!o->quiet)
+        fprintf(stderr, "flexzoo: removed %zu file%s of an earlier run\n",
+                removed, removed == 1 ? "" : "s");
+    } else if (nstale) {
+      fprintf(stderr,
+              "flexzoo: warning: %zu file%s of an earlier run in %s %s not "
+              "written by this one (listed as stale in " FZ_MANIFEST_NAME
+              "; --clean removes them):",
+              nstale, nstale == 1 ? "" : "s", o->outdir,
+              nstale == 1 ? "was" : "were");
+      for (size_t k = 0; k < nstale && k < 8; ++k)
+        fprintf(stderr, " %s", fz_outdir_stale(d, k));
+      fprintf(stderr, "%s\n", nstale > 8 ? " ..." : "");
+    }
+  }
+  if (write_manifest(d, &info, 1) < 0)
+    rc = EXIT_FAIL;
+  catch_signals(NULL);
+  fz_outdir_close(d);
   fz_scenario_free(s);
   fz_registry_free(r);
   return rc;

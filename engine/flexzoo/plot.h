@@ -27,6 +27,9 @@
 #ifndef FLEXZOO_PLOT_H
 #define FLEXZOO_PLOT_H
 
+#include <signal.h>
+
+#include <flexzoo/outdir.h>
 #include <flexzoo/plugin.h>
 #include <flexzoo/scenario.h>
 
@@ -47,29 +50,34 @@ size_t fz_plot_figure_count(void);
 const char *fz_plot_figure_name(size_t i);
 
 /**
- * Write the gnuplot scripts of scenario @p s into `OUTDIR/plots/` (created
- * if needed). Scripts, SVGs and PNGs of known figures left over from an
- * earlier run are removed first, so that the directory never shows a figure
- * of old data. The CSV files themselves are not touched (write them first).
+ * Write the gnuplot scripts of scenario @p s into `DIR/plots/` of the output
+ * directory @p d (created if needed; refused if it is a link), each written
+ * whole or not at all. Pictures of known figures left over from an earlier
+ * run are removed first, so that the directory never shows a figure of old
+ * data, and the script of a figure this run cannot draw. The CSV files
+ * themselves are not touched (write them first).
  *
  * @return the number of scripts written (0 if no plotted case has anything
  *         to draw), or <0 with @p err set.
  */
-int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
-                          fz_error *err);
+int fz_plot_write_scripts(const fz_scenario *s, fz_outdir *d, fz_error *err);
 
 /**
  * Run @p gnuplot (a path, or a name looked up on PATH) on every known
- * figure script present in `OUTDIR/plots/`, one process per script with
- * `OUTDIR/plots` as working directory, no shell involved. gnuplot's
- * standard output is discarded; its standard error is kept only to explain
- * a failure.
+ * figure script present in `DIR/plots/`, one process per script, no shell
+ * involved, with `DIR/plots` as working directory and the pictures drawn
+ * into a private scratch directory, then moved into place (and recorded for
+ * the manifest). While gnuplot runs its PID is in @p child (may be NULL),
+ * for an interrupt handler to stop it; on Linux it also dies with the
+ * caller. gnuplot's standard output is discarded; its standard error is
+ * kept only to explain a failure.
  *
  * @return the number of scripts run, or <0 with @p err naming the script
  *         and quoting gnuplot's last message if one could not be run or
  *         exited unsuccessfully (the remaining scripts are not run).
  */
-int fz_plot_render(const char *outdir, const char *gnuplot, fz_error *err);
+int fz_plot_render(fz_outdir *d, const char *gnuplot,
+                   volatile sig_atomic_t *child, fz_error *err);
 
 #ifdef __cplusplus
 }

@@ -94,17 +94,6 @@ int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
 /** Free the samples (the struct itself is the caller's). */
 void fz_run_result_clear(fz_run_result *res);
 
-/**
- * Open @p path to write a fresh file. An existing file is removed first,
- * not truncated: rewriting a file whose blocks the file system has not yet
- * committed costs 0.5 ms on ext4 with online discard (measured; a rerun
- * of the paper's five hinges spent more time there than solving), and a
- * symbolic link is replaced rather than written through. A file that can
- * be written but not removed is rewritten in place. NULL with errno set
- * on failure.
- */
-FILE *fz_output_open(const char *path);
-
 /** CSV: header line, then one row per sample with the requested columns. */
 /** What the writers return: 0, or one of these. */
 enum fz_write_status {

@@ -14,27 +14,6 @@
 
 #include "numfmt.h"
 
-FILE *fz_output_open(const char *path) {
-  FILE *f;
-  int fd;
-  /* unlink, not remove: a directory in the way must stay and fail. A file
-   * that may be written but not removed (a directory we cannot write to)
-   * is rewritten in place, as before. */
-  if (unlink(path) != 0) {
-    if (errno == EACCES || errno == EPERM || errno == EROFS)
-      return fopen(path, "w");
-    if (errno != ENOENT)
-      return NULL;
-  }
-  /* O_EXCL: whatever appeared in between (a symbolic link) is not
-   * followed. */
-  if ((fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0)
-    return NULL;
-  if (!(f = fdopen(fd, "w")))
-    close(fd);
-  return f;
-}
-
 /* The columns of a case's rows, in order: theta_deg, the requested
  * quantities' columns in table order, and time_s in dynamic mode. */
 typedef struct columns {

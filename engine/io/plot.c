@@ -21,8 +21,12 @@
 #include <unistd.h>
 
 #include <flexzoo/flexzoo.h>
+#include <flexzoo/outdir.h>
 #include <flexzoo/plot.h>
 #include <flexzoo/run.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 #define PATH_BUF 4096
 
@@ -462,7 +466,10 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
           "set datafile separator \",\"\n"
           "set terminal svg size %d,%d dynamic enhanced font \"Sans,12\" "
           "background rgb \"white\"\n"
-          "set output \"%s.svg\"\n\n",
+          "# plotdir: where the pictures go (flexzoo renders into a private\n"
+          "# directory and moves them here; unset, they go beside this file).\n"
+          "if (!exists(\"plotdir\")) plotdir = \"\"\n"
+          "set output plotdir.\"%s.svg\"\n\n",
           fig->width, fig->height, fig->name);
   fputs("# Style: one line type (colour) per case, in scenario order; edit "
         "to restyle.\n"
@@ -494,57 +501,25 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
           "  set terminal png size %d,%d enhanced font \"Sans,12\" "
           "background rgb \"white\"\n"
           "}\n"
-          "set output \"%s.png\"\n"
+          "set output plotdir.\"%s.png\"\n"
           "replot\n"
           "unset output\n",
           fig->width, fig->height, fig->width, fig->height, fig->name);
 }
 
-static int make_path(char *buf, const char *dir, const char *name,
-                     const char *ext, fz_error *err) {
-  const int len = snprintf(buf, PATH_BUF, "%s/%s%s%s", dir, name,
-                           ext ? "." : "", ext ? ext : "");
-  if (len < 0 || len >= PATH_BUF)
-    return fz_error_set(err, -1, "path too long: %s/%s", dir, name);
-  return 0;
+/* OUTDIR/plots/NAME.EXT as a name inside the output directory. */
+static void figure_file(char *buf, size_t size, const char *name,
+                        const char *ext) {
+  snprintf(buf, size, FZ_PLOT_SUBDIR "/%s.%s", name, ext);
 }
 
-/* Remove a file we own; it not being there is fine. */
-static int remove_output(const char *dir, const char *name, const char *ext,
-                         fz_error *err) {
-  char path[PATH_BUF];
-  if (make_path(path, dir, name, ext, err) < 0)
-    return -1;
-  if (unlink(path) != 0 && errno != ENOENT)
-    return fz_error_set(err, -1, "cannot remove old %s: %s", path,
-                        strerror(errno));
-  return 0;
-}
-
-static int make_plot_dir(const char *dir, fz_error *err) {
-  struct stat st;
-  if (mkdir(dir, 0777) == 0)
-    return 0;
-  if (errno != EEXIST)
-    return fz_error_set(err, -1, "cannot create %s: %s", dir, strerror(errno));
-  if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
-    return fz_error_set(err, -1,
-                        "cannot create %s: exists and is not a "
-                        "directory",
-                        dir);
-  return 0;
-}
-
-int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
-                          fz_error *err) {
-  char dir[PATH_BUF], path[PATH_BUF];
+int fz_plot_write_scripts(const fz_scenario *s, fz_outdir *d, fz_error *err) {
+  char file[256];
   plotted *p;
   size_t n = 0;
-  int written = 0;
-  if (!s || !outdir || !*outdir)
+  int written = 0, failed = 0;
+  if (!s || !d)
     return fz_error_set(err, -1, "plots: no scenario or output directory");
-  if (make_path(dir, outdir, FZ_PLOT_SUBDIR, NULL, err) < 0)
-    return -1;
   if (s->ncases <= 0)
     return 0;
   if (!(p = malloc((size_t)s->ncases * sizeof *p)))
@@ -562,48 +537,35 @@ int fz_plot_write_scripts(const fz_scenario *s, const char *outdir,
     free(p);
     return 0;
   }
-  if (make_plot_dir(dir, err) < 0) {
-    free(p);
-    return -1;
-  }
   for (size_t k = 0; k < NFIGURES; ++k) {
     const figure *fig = &figures[k];
     size_t m = 0;
-    FILE *f;
+    fz_outfile *o;
     for (size_t i = 0; i < n; ++i)
       m += fz_quantities_drawn_in(p[i].c->output.quantities, fig->name);
-    /* Pictures of an earlier run would show old data: drop them, and the
-     * script too if this run cannot draw the figure. */
-    if (remove_output(dir, fig->name, "svg", err) < 0 ||
-        remove_output(dir, fig->name, "png", err) < 0 ||
-        (m == 0 && remove_output(dir, fig->name, "gp", err) < 0)) {
-      free(p);
-      return -1;
-    }
+    /* Pictures of an earlier run would show old data: drop them (they are
+     * drawn anew from the scripts), and the script too if this run cannot
+     * draw the figure. */
+    figure_file(file, sizeof file, fig->name, "svg");
+    failed = fz_outdir_remove(d, file, err) < 0;
+    figure_file(file, sizeof file, fig->name, "png");
+    failed = failed || fz_outdir_remove(d, file, err) < 0;
+    figure_file(file, sizeof file, fig->name, "gp");
+    if (failed || (m == 0 && (failed = fz_outdir_remove(d, file, err) < 0)))
+      break;
     if (m == 0)
       continue;
-    if (make_path(path, dir, fig->name, "gp", err) < 0) {
-      free(p);
-      return -1;
+    if (!(o = fz_outfile_create(d, file, err))) {
+      failed = 1;
+      break;
     }
-    errno = 0;
-    if (!(f = fz_output_open(path))) {
-      fz_error_set(err, -1, "cannot write %s: %s", path, strerror(errno));
-      free(p);
-      return -1;
-    }
-    write_script(f, fig, s, outdir, p, n);
-    if ((fflush(f) != 0 || ferror(f)) | (fclose(f) != 0)) {
-      fz_error_set(err, -1, "writing %s: %s", path,
-                   errno ? strerror(errno) : "write error");
-      remove(path);
-      free(p);
-      return -1;
-    }
+    write_script(fz_outfile_stream(o), fig, s, fz_outdir_path(d), p, n);
+    if ((failed = fz_outfile_commit(o, err) < 0))
+      break;
     ++written;
   }
   free(p);
-  return written;
+  return failed ? -1 : written;
 }
 
 /* ---------------------------------------------------------- the runner --- */
@@ -661,10 +623,11 @@ static void close_pipes(int a[2], int b[2]) {
 /* What the child tells the parent when it could not exec gnuplot. */
 enum { STAGE_CHDIR = 1, STAGE_EXEC = 2 };
 
-static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
-                       fz_error *err) {
+static int run_gnuplot(const char *dir, int dirfd, const char *gnuplot,
+                       const char *script, const char *plotdir,
+                       volatile sig_atomic_t *child, fz_error *err) {
   int errp[2] = {-1, -1}, failp[2] = {-1, -1}, status, report[2] = {0, 0};
-  char *argv[3];
+  char *argv[5], assign[128];
   pid_t pid;
   tail t = {{0}, 0};
   ssize_t got;
@@ -679,9 +642,12 @@ static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
     return -1;
   }
   /* execvp() takes char *const[] but does not modify the strings. */
+  snprintf(assign, sizeof assign, "plotdir='%s'", plotdir);
   argv[0] = (char *)gnuplot;
-  argv[1] = (char *)script;
-  argv[2] = NULL;
+  argv[1] = (char *)"-e";
+  argv[2] = assign;
+  argv[3] = (char *)script;
+  argv[4] = NULL;
   pid = fork();
   if (pid < 0) {
     fz_error_set(err, -1, "cannot run gnuplot on %s/%s: fork: %s", dir, script,
@@ -704,8 +670,13 @@ static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
     dup2(errp[1], STDERR_FILENO);
     if (errp[1] > STDERR_FILENO)
       close(errp[1]);
+#ifdef __linux__
+    /* Dies with us, whatever kills us (an orphaned gnuplot would go on
+     * writing into the output directory). */
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+#endif
     msg[0] = STAGE_CHDIR;
-    if (chdir(dir) == 0) {
+    if (fchdir(dirfd) == 0) {
       msg[0] = STAGE_EXEC;
       execvp(gnuplot, argv);
     }
@@ -714,6 +685,8 @@ static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
     (void)w;
     _exit(127);
   }
+  if (child)
+    *child = (sig_atomic_t)pid;
   close_fd(&errp[1]);
   close_fd(&failp[1]);
   while (have < sizeof report) {
@@ -736,9 +709,14 @@ static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
   }
   close_fd(&errp[0]);
   while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR)
+    if (errno != EINTR) {
+      if (child)
+        *child = 0;
       return fz_error_set(err, -1, "gnuplot on %s/%s: waitpid: %s", dir, script,
                           strerror(errno));
+    }
+  if (child)
+    *child = 0;
   if (have == sizeof report)
     return fz_error_set(err, -1, "cannot run %s on %s/%s: %s%s", gnuplot, dir,
                         script,
@@ -756,27 +734,44 @@ static int run_gnuplot(const char *dir, const char *gnuplot, const char *script,
                       dir, script, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-int fz_plot_render(const char *outdir, const char *gnuplot, fz_error *err) {
-  char dir[PATH_BUF], path[PATH_BUF], script[PATH_BUF];
-  int ran = 0;
-  if (!outdir || !*outdir)
+int fz_plot_render(fz_outdir *d, const char *gnuplot,
+                   volatile sig_atomic_t *child, fz_error *err) {
+  char dir[FZ_OUTPATH_MAX + 64], script[256], file[256], rel[96], pic[128];
+  int ran = 0, pfd;
+  struct stat st;
+  if (!d)
     return fz_error_set(err, -1, "plots: no output directory");
   if (!gnuplot || !*gnuplot)
     return fz_error_set(err, -1, "plots: no gnuplot program given");
-  if (make_path(dir, outdir, FZ_PLOT_SUBDIR, NULL, err) < 0)
+  snprintf(dir, sizeof dir, "%s/" FZ_PLOT_SUBDIR, fz_outdir_path(d));
+  if ((pfd = fz_outdir_fd(d, FZ_PLOT_SUBDIR, err)) < 0)
     return -1;
   for (size_t k = 0; k < NFIGURES; ++k) {
-    struct stat st;
-    if (make_path(path, dir, figures[k].name, "gp", err) < 0)
-      return -1;
-    if (stat(path, &st) != 0) {
+    const char *name = figures[k].name;
+    snprintf(script, sizeof script, "%s.gp", name);
+    if (fstatat(pfd, script, &st, AT_SYMLINK_NOFOLLOW) != 0) {
       if (errno == ENOENT)
         continue; /* not drawable from this run's data */
-      return fz_error_set(err, -1, "cannot read %s: %s", path, strerror(errno));
+      return fz_error_set(err, -1, "cannot read %s/%s: %s", dir, script,
+                          strerror(errno));
     }
-    snprintf(script, sizeof script, "%s.gp", figures[k].name);
-    if (run_gnuplot(dir, gnuplot, script, err) < 0)
+    /* The pictures are drawn in a private directory (nobody else can put
+     * a link where gnuplot writes) and moved into place when complete. */
+    if (fz_outdir_scratch(d, FZ_PLOT_SUBDIR, rel, sizeof rel, err) < 0)
       return -1;
+    for (int e = 0; e < 2; ++e) {
+      snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
+      if (fz_outdir_scratch_expect(d, FZ_PLOT_SUBDIR, pic, err) < 0)
+        return -1;
+    }
+    if (run_gnuplot(dir, pfd, gnuplot, script, rel, child, err) < 0)
+      return -1;
+    for (int e = 0; e < 2; ++e) {
+      snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
+      figure_file(file, sizeof file, name, e ? "png" : "svg");
+      if (fz_outdir_adopt(d, pic, file, -1, err) < 0)
+        return -1;
+    }
     ++ran;
   }
   return ran;

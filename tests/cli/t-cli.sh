@@ -492,7 +492,7 @@ ok $? "a write that fails is not reported as a quantity not computed"
 # ------------------------------------------------------------- the paper ---
 fz paper run "$scenarios/paper.yaml" -o "$tmp/paper"
 ncsv=$(ls "$tmp/paper" 2>/dev/null | grep -c '\.csv$')
-njson=$(ls "$tmp/paper" 2>/dev/null | grep -c '\.json$')
+njson=$(ls "$tmp/paper" 2>/dev/null | grep -v '^flexzoo-run\.json$' | grep -c '\.json$')
 missing=
 for c in circular elliptical leaf solid-cross two-flexure-cross; do
   for v in "$c" "$c-dynamic"; do

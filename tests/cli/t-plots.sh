@@ -133,8 +133,9 @@ bad=""
 for fig in $figures; do
   grep "^# Re-run.*/plots && gnuplot $fig\.gp" "$out/plots/$fig.gp" >/dev/null &&
     grep 'set datafile separator ","' "$out/plots/$fig.gp" >/dev/null &&
-    grep "set output \"$fig.svg\"" "$out/plots/$fig.gp" >/dev/null &&
-    grep "set output \"$fig.png\"" "$out/plots/$fig.gp" >/dev/null ||
+    grep "set output plotdir.\"$fig.svg\"" "$out/plots/$fig.gp" >/dev/null &&
+    grep "set output plotdir.\"$fig.png\"" "$out/plots/$fig.gp" >/dev/null &&
+    grep 'if (!exists("plotdir")) plotdir = ""' "$out/plots/$fig.gp" >/dev/null ||
     bad="$bad $fig"
 done
 [ -z "$bad" ]
