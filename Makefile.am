@@ -140,12 +140,13 @@ INTERNAL_LDADD = libflexzoo_core.la $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) \
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
 	tests/unit/t-numfmt tests/unit/t-quantity tests/unit/t-directional \
-	tests/unit/t-modal \
+	tests/unit/t-modal tests/unit/t-sha256 \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 tests_unit_t_numfmt_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_quantity_LDADD = $(TEST_LDADD)
 tests_unit_t_directional_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_modal_LDADD = $(TEST_LDADD)
+tests_unit_t_sha256_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_bspline_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_energy_fd_LDADD = $(TEST_LDADD)
 tests_exact_t_single_beam_SOURCES = tests/exact/t-single-beam.c tests/exact.c tests/exact.h
@@ -153,6 +154,7 @@ tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
 tests_exact_t_cross_convergence_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/t-bspline tests/unit/t-energy-fd tests/unit/t-numfmt \
 	tests/unit/t-quantity tests/unit/t-directional tests/unit/t-modal \
+	tests/unit/t-sha256 \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 check_PROGRAMS += tests/exact/t-invariants tests/dynamic/t-dynamic \
 	tests/stress/t-stress

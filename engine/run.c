@@ -50,6 +50,7 @@ typedef struct collect {
   fz_run_result *res;
   unsigned quantities;
   double pivot[2];
+  fz_sample row; /* the row in flight when rows are streamed */
 } collect;
 
 static int on_point(const fz_path_point *pt, void *ctx) {
@@ -60,15 +61,19 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     ++r->omitted; /* body 2 at rest: the invariants need a drive rate */
     return 0;
   }
-  if (r->nsamples == r->capacity) {
-    size_t cap = r->capacity ? 2 * r->capacity : 128;
-    fz_sample *n = realloc(r->samples, cap * sizeof *n);
-    if (!n)
-      return -1;
-    r->samples = n;
-    r->capacity = cap;
+  if (r->row_fn) {
+    s = &c->row; /* streamed: one row in flight */
+  } else {
+    if (r->nsamples == r->capacity) {
+      size_t cap = r->capacity ? 2 * r->capacity : 128;
+      fz_sample *n = realloc(r->samples, cap * sizeof *n);
+      if (!n)
+        return -1;
+      r->samples = n;
+      r->capacity = cap;
+    }
+    s = &r->samples[r->nsamples];
   }
-  s = &r->samples[r->nsamples++];
   s->theta_deg = pt->theta * (180.0 / M_PI);
   s->time = pt->time;
   s->iterations = pt->iterations;
@@ -80,6 +85,9 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     if (c->quantities & q->bit)
       q->fill(pt, c->pivot, s->v + fz_quantity_slot(q));
   }
+  if (r->row_fn && r->row_fn(s, r->row_ctx) != 0)
+    return -1;
+  ++r->nsamples;
   return 0;
 }
 

@@ -340,41 +340,98 @@ static void catch_signals(fz_outdir *d) {
     sigaction(sigs[i], &sa, NULL);
 }
 
-/* Write CASE.EXT whole through the output directory; 0, or -1 with the
- * message printed. */
-static int write_file(fz_outdir *d, const char *name, const char *ext,
-                      const fz_case *c, const fz_run_result *res,
-                      int (*writer)(FILE *, const fz_case *,
-                                    const fz_run_result *)) {
-  char file[FZ_NAME_MAX + 8];
+/* A case's output files while it runs: the rows go into them as they are
+ * computed (none is kept in memory), and they are renamed into place only
+ * when the case has finished. */
+typedef struct case_out {
+  fz_outdir *d;
+  const fz_case *c;
+  fz_run_result *res;
+  fz_outfile *csv, *json;
+  int status; /* FZ_WRITE_* of the first failure, 0 */
+  int err_no; /* its errno */
+  const char *failed; /* the file that failed */
+} case_out;
+
+static int stream_row(const fz_sample *row, void *ctx) {
+  case_out *o = ctx;
+  int rc = 0;
+  errno = 0;
+  if (o->csv && (rc = fz_csv_row(fz_outfile_stream(o->csv), o->c, o->res,
+                                 row)) != 0)
+    o->failed = "csv";
+  else if ((rc = fz_json_row(fz_outfile_stream(o->json), o->c, o->res, row,
+                             o->res->nsamples)) != 0)
+    o->failed = "json";
+  if (rc) {
+    o->status = rc;
+    o->err_no = errno;
+  }
+  return rc;
+}
+
+/* Open the case's files and write their headers; 0 or -1 (printed). */
+static int case_begin(case_out *o) {
   fz_error err = {0};
-  fz_outfile *f;
-  int rc;
-  snprintf(file, sizeof file, "%s.%s", name, ext);
-  if (!(f = fz_outfile_create(d, file, &err))) {
-    fprintf(stderr, "flexzoo: %s\n", err.msg);
+  char file[FZ_NAME_MAX + 8];
+  if (o->c->output.formats & FZ_FMT_CSV) {
+    snprintf(file, sizeof file, "%s.csv", o->c->name);
+    if (!(o->csv = fz_outfile_create(o->d, file, &err)))
+      goto fail;
+    if (fz_csv_begin(fz_outfile_stream(o->csv), o->c, o->res) != 0)
+      goto io;
+  }
+  snprintf(file, sizeof file, "%s.json", o->c->name);
+  if (!(o->json = fz_outfile_create(o->d, file, &err)))
+    goto fail;
+  if (fz_json_begin(fz_outfile_stream(o->json), o->c, o->res) != 0)
+    goto io;
+  o->res->row_fn = stream_row;
+  o->res->row_ctx = o;
+  return 0;
+io:
+  fprintf(stderr, "flexzoo: writing %s/%s: %s\n", fz_outdir_path(o->d), file,
+          strerror(errno));
+  goto drop;
+fail:
+  fprintf(stderr, "flexzoo: %s\n", err.msg);
+drop:
+  fz_outfile_abort(o->csv);
+  fz_outfile_abort(o->json);
+  o->csv = o->json = NULL;
+  return -1;
+}
+
+/* Finish the case's files (@p ok) or drop them; 0 or -1 (printed). */
+static int case_end(case_out *o, int ok) {
+  fz_error err = {0};
+  const long rows = (long)o->res->nsamples;
+  int rc = 0;
+  if (ok && fz_json_end(fz_outfile_stream(o->json), o->c, o->res) != 0) {
+    fprintf(stderr, "flexzoo: writing %s/%s.json: %s\n", fz_outdir_path(o->d),
+            o->c->name, strerror(errno));
+    ok = 0;
+  }
+  if (!ok) {
+    fz_outfile_abort(o->csv);
+    fz_outfile_abort(o->json);
     return -1;
   }
-  errno = 0;
-  rc = writer(fz_outfile_stream(f), c, res);
-  if (rc == FZ_WRITE_NOT_COMPUTED) {
-    fz_outfile_abort(f);
-    fprintf(stderr,
-            "flexzoo: writing %s/%s: a requested quantity was not "
-            "computed\n",
-            fz_outdir_path(d), file);
-    return -1;
+  if (o->csv) {
+    fz_outfile_set_rows(o->csv, rows);
+    if (fz_outfile_commit(o->csv, &err) < 0) {
+      fprintf(stderr, "flexzoo: %s\n", err.msg);
+      fz_outfile_abort(o->json);
+      return -1;
+    }
   }
   /* CASE.json holds the rows only when the formats list json. */
-  fz_outfile_set_rows(f, strcmp(ext, "json") != 0 ||
-                                 (c->output.formats & FZ_FMT_JSON)
-                             ? (long)res->nsamples
-                             : -1);
-  if (fz_outfile_commit(f, &err) < 0) {
+  fz_outfile_set_rows(o->json, (o->c->output.formats & FZ_FMT_JSON) ? rows : -1);
+  if (fz_outfile_commit(o->json, &err) < 0) {
     fprintf(stderr, "flexzoo: %s\n", err.msg);
-    return -1;
+    rc = -1;
   }
-  return 0;
+  return rc;
 }
 
 /* A case that failed leaves no earlier file of its name. */
@@ -444,25 +501,43 @@ static int cmd_run(const options *o) {
     fz_error err = {0};
     if (progress)
       fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
+    case_out co;
+    int solved;
+    memset(&co, 0, sizeof co);
+    co.d = d;
+    co.c = c;
+    co.res = res;
     if (!b.models[i])
       b.models[i] = fz_case_build(c, r, o->args[0], res, &err);
     if (b.models[i])
       res->process = proc;
-    if (!b.models[i] ||
-        fz_case_solve(c, b.models[i], o->args[0], res, &err) < 0) {
-      if (progress)
-        fputc('\n', stderr);
-      fprintf(stderr, "%s\n", err.msg);
+    if (!b.models[i]) {
+      fprintf(stderr, "%s%s\n", progress ? "\n" : "", err.msg);
+      rc = EXIT_FAIL;
+    } else if (case_begin(&co) < 0) {
       rc = EXIT_FAIL;
     } else {
-      if (progress)
+      solved = fz_case_solve(c, b.models[i], o->args[0], res, &err) == 0;
+      if (!solved) {
+        if (progress)
+          fputc('\n', stderr);
+        if (co.status == FZ_WRITE_NOT_COMPUTED)
+          fprintf(stderr,
+                  "flexzoo: writing %s/%s.%s: a requested quantity was not "
+                  "computed\n",
+                  o->outdir, c->name, co.failed);
+        else if (co.status)
+          fprintf(stderr, "flexzoo: writing %s/%s.%s: %s\n", o->outdir,
+                  c->name, co.failed, strerror(co.err_no));
+        else
+          fprintf(stderr, "%s\n", err.msg);
+      } else if (progress) {
         fprintf(stderr, " %zu rows, %.3g s CPU\n", res->nsamples,
                 res->time_build + res->time_solve);
-      if (((c->output.formats & FZ_FMT_CSV) &&
-           write_file(d, c->name, "csv", c, res, fz_write_csv) < 0) ||
-          write_file(d, c->name, "json", c, res, fz_write_json) < 0)
+      }
+      if (case_end(&co, solved) < 0)
         rc = EXIT_FAIL;
-      any_plots |= c->output.plots;
+      any_plots |= solved && c->output.plots;
     }
     if (rc != EXIT_OK) {
       remove_case_files(d, c);

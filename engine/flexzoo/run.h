@@ -27,6 +27,10 @@ typedef struct fz_sample {
   double v[FZ_SAMPLE_MAX];
 } fz_sample;
 
+/** Called with each output row as it is computed; non-zero stops the run.
+ */
+typedef int (*fz_row_fn)(const fz_sample *row, void *ctx);
+
 /** The fixed costs of the program that runs the cases, for the record in
  * CASE.json; zero when the program does not say. */
 typedef struct fz_process_times {
@@ -56,6 +60,11 @@ typedef struct fz_run_result {
                                   (no invariants there), left out */
   double energy[3];          /**< dynamic: drive work, elastic, kinetic, N mm */
   fz_process_times process;  /**< the program's fixed costs (its business) */
+  /** When set (after fz_case_build, before fz_case_solve), every row goes
+   * to it as it is computed and none is kept in samples (nsamples still
+   * counts them): a run's memory does not grow with its rows. */
+  fz_row_fn row_fn;
+  void *row_ctx;
 } fz_run_result;
 
 /**
@@ -94,16 +103,27 @@ int fz_case_run(const fz_case *c, const fz_registry *reg, const char *file,
 /** Free the samples (the struct itself is the caller's). */
 void fz_run_result_clear(fz_run_result *res);
 
-/** CSV: header line, then one row per sample with the requested columns. */
 /** What the writers return: 0, or one of these. */
 enum fz_write_status {
   FZ_WRITE_IO = -1,          /**< the stream failed; errno says why */
   FZ_WRITE_NOT_COMPUTED = -2 /**< a requested value is not finite */
 };
 
+/** CSV: header line, then one row per sample with the requested columns. */
 int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res);
-/** JSON: the case's settings, what was computed, cost, and the samples. */
+/** JSON: the case's settings, what was computed, the rows, the cost. */
 int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res);
+
+/** The same in pieces, for rows streamed as they are computed: the header
+ * (after fz_case_build), a row at a time, and (JSON) the end with the
+ * cost (after fz_case_solve). @p index counts the rows from 0. */
+int fz_csv_begin(FILE *f, const fz_case *c, const fz_run_result *res);
+int fz_csv_row(FILE *f, const fz_case *c, const fz_run_result *res,
+               const fz_sample *row);
+int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res);
+int fz_json_row(FILE *f, const fz_case *c, const fz_run_result *res,
+                const fz_sample *row, size_t index);
+int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res);
 
 #ifdef __cplusplus
 }

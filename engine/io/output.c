@@ -12,6 +12,7 @@
 
 #include <flexzoo/run.h>
 
+#include "json.h"
 #include "numfmt.h"
 
 /* The columns of a case's rows, in order: theta_deg, the requested
@@ -46,73 +47,62 @@ static double value(const fz_sample *s, int slot) {
   return slot == -1 ? s->theta_deg : slot == -2 ? s->time : s->v[slot];
 }
 
-int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res) {
+int fz_csv_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
   columns cols;
-  size_t i, k;
   columns_of(c, res, &cols);
-  for (k = 0; k < cols.n; ++k)
+  for (size_t k = 0; k < cols.n; ++k)
     fprintf(f, "%s%s", k ? "," : "", cols.name[k]);
   fputc('\n', f);
-  for (i = 0; i < res->nsamples; ++i) {
-    /* A row is formatted into a buffer and written at once; the numbers
-     * by fz_format_g15, %.15g exactly but ten times faster than printf
-     * (formatting was a tenth of a whole paper-settings run). */
-    char row[(FZ_SAMPLE_MAX + 2) * 32 + 1], *p = row;
-    for (k = 0; k < cols.n; ++k) {
-      const double v = value(&res->samples[i], cols.slot[k]);
-      if (!isfinite(v))
-        return FZ_WRITE_NOT_COMPUTED; /* never write a number not computed */
-      if (p != row)
-        *p++ = ',';
-      p += fz_format_g15(v, p);
-    }
-    *p++ = '\n';
-    if (fwrite(row, 1, (size_t)(p - row), f) != (size_t)(p - row))
-      return FZ_WRITE_IO;
-  }
   return ferror(f) ? FZ_WRITE_IO : 0;
 }
 
-static void json_string(FILE *f, const char *s) {
-  fputc('"', f);
-  for (; *s; ++s) {
-    const unsigned char ch = (unsigned char)*s;
-    if (ch == '"' || ch == '\\')
-      fprintf(f, "\\%c", ch);
-    else if (ch < 0x20)
-      fprintf(f, "\\u%04x", ch);
-    else
-      fputc(ch, f);
-  }
-  fputc('"', f);
-}
-
-static void json_num(FILE *f, double v) {
-  char buf[32];
-  if (isfinite(v))
-    fwrite(buf, 1, fz_format_g15(v, buf), f);
-  else
-    fputs("null", f);
-}
-
-int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
+int fz_csv_row(FILE *f, const fz_case *c, const fz_run_result *res,
+               const fz_sample *s) {
+  /* A row is formatted into a buffer and written at once; the numbers by
+   * fz_format_g15, %.15g exactly but ten times faster than printf
+   * (formatting was a tenth of a whole paper-settings run). */
   columns cols;
-  size_t i, k;
+  char row[(FZ_SAMPLE_MAX + 2) * 32 + 1], *p = row;
+  columns_of(c, res, &cols);
+  for (size_t k = 0; k < cols.n; ++k) {
+    const double v = value(s, cols.slot[k]);
+    if (!isfinite(v))
+      return FZ_WRITE_NOT_COMPUTED; /* never write a number not computed */
+    if (p != row)
+      *p++ = ',';
+    p += fz_format_g15(v, p);
+  }
+  *p++ = '\n';
+  if (fwrite(row, 1, (size_t)(p - row), f) != (size_t)(p - row))
+    return FZ_WRITE_IO;
+  return 0;
+}
+
+int fz_write_csv(FILE *f, const fz_case *c, const fz_run_result *res) {
+  int rc = fz_csv_begin(f, c, res);
+  for (size_t i = 0; rc == 0 && i < res->nsamples; ++i)
+    rc = fz_csv_row(f, c, res, &res->samples[i]);
+  return rc ? rc : ferror(f) ? FZ_WRITE_IO : 0;
+}
+
+int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
+  columns cols;
+  size_t k;
   int first;
 
   fputs("{\n  \"case\": ", f);
-  json_string(f, c->name);
+  fz_json_string(f, c->name);
   fputs(",\n  \"hinge\": {\"plugin\": ", f);
-  json_string(f, c->plugin);
+  fz_json_string(f, c->plugin);
   fputs(", \"file\": ", f);
-  json_string(f, res->plugin_file);
+  fz_json_string(f, res->plugin_file);
   fputs(", \"params\": {", f);
   if (res->type)
     for (k = 0; k < res->type->nparams; ++k) {
       fprintf(f, "%s", k ? ", " : "");
-      json_string(f, res->type->params[k].name);
+      fz_json_string(f, res->type->params[k].name);
       fputs(": ", f);
-      json_num(f, res->params[k]);
+      fz_json_number(f, res->params[k]);
     }
   fputs("}},\n", f);
   fprintf(
@@ -151,13 +141,43 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
           "  \"model\": {\"dofs\": %zu, \"constraints\": %zu, "
           "\"kkt_half_bandwidth\": %zu},\n",
           res->ndof, res->nconstraints, res->stats.bandwidth);
+  /* The rows come next (streamed as they are computed), the cost of the
+   * run after them. */
+  if (c->output.formats & FZ_FMT_JSON) {
+    columns_of(c, res, &cols);
+    fputs("  \"columns\": [", f);
+    for (k = 0; k < cols.n; ++k)
+      fprintf(f, "%s\"%s\"", k ? ", " : "", cols.name[k]);
+    fputs("],\n  \"rows\": [", f);
+  }
+  return ferror(f) ? FZ_WRITE_IO : 0;
+}
+
+int fz_json_row(FILE *f, const fz_case *c, const fz_run_result *res,
+                const fz_sample *s, size_t index) {
+  columns cols;
+  if (!(c->output.formats & FZ_FMT_JSON))
+    return 0;
+  columns_of(c, res, &cols);
+  fputs(index ? ",\n    [" : "\n    [", f);
+  for (size_t k = 0; k < cols.n; ++k) {
+    fputs(k ? ", " : "", f);
+    fz_json_number(f, value(s, cols.slot[k]));
+  }
+  fputc(']', f);
+  return ferror(f) ? FZ_WRITE_IO : 0;
+}
+
+int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
+  if (c->output.formats & FZ_FMT_JSON)
+    fputs(res->nsamples ? "\n  ],\n" : "],\n", f);
   fprintf(f,
           "  \"solver\": {\"steps\": %ld, \"rejected_steps\": %ld, "
           "\"newton_iterations\": %ld, \"factorizations\": %ld, "
           "\"max_residual\": ",
           res->stats.steps, res->stats.rejected, res->stats.iterations,
           res->stats.factorizations);
-  json_num(f, res->stats.max_residual);
+  fz_json_number(f, res->stats.max_residual);
   /* Times say what they measure: CPU time of the thread that ran the case,
    * wall-clock time of the solver's stages (exclusive: a factorisation the
    * path derivatives need counts as assembly and linear algebra), and the
@@ -167,21 +187,21 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
     const double staged = st->time_assembly + st->time_linear + st->time_derivs;
     const fz_process_times *pr = &res->process;
     fputs("},\n  \"cpu_time_s\": {\"build\": ", f);
-    json_num(f, res->time_build);
+    fz_json_number(f, res->time_build);
     fputs(", \"solve\": ", f);
-    json_num(f, res->time_solve);
+    fz_json_number(f, res->time_solve);
     fputs("},\n  \"wall_time_s\": {\"build\": ", f);
-    json_num(f, res->wall_build);
+    fz_json_number(f, res->wall_build);
     fputs(", \"solve\": ", f);
-    json_num(f, res->wall_solve);
+    fz_json_number(f, res->wall_solve);
     fputs(", \"solve_assembly\": ", f);
-    json_num(f, st->time_assembly);
+    fz_json_number(f, st->time_assembly);
     fputs(", \"solve_linear_algebra\": ", f);
-    json_num(f, st->time_linear);
+    fz_json_number(f, st->time_linear);
     fputs(", \"solve_path_derivatives\": ", f);
-    json_num(f, st->time_derivs);
+    fz_json_number(f, st->time_derivs);
     fputs(", \"solve_other\": ", f);
-    json_num(f, res->wall_solve > staged ? res->wall_solve - staged : 0.0);
+    fz_json_number(f, res->wall_solve > staged ? res->wall_solve - staged : 0.0);
     fputs("}", f);
     if (pr->start_wall > 0.0) {
       struct timespec ts;
@@ -189,13 +209,13 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
       if (clock_gettime(CLOCK_MONOTONIC, &ts) == 0)
         now = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
       fputs(",\n  \"process\": {\"startup_wall_s\": ", f);
-      json_num(f, pr->startup_wall);
+      fz_json_number(f, pr->startup_wall);
       fputs(", \"startup_cpu_s\": ", f);
-      json_num(f, pr->startup_cpu);
+      fz_json_number(f, pr->startup_cpu);
       fputs(", \"wall_s_at_this_file\": ", f);
-      json_num(f, now - pr->start_wall);
+      fz_json_number(f, now - pr->start_wall);
       fputs(", \"cpu_s_at_this_file\": ", f);
-      json_num(f, clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0
+      fz_json_number(f, clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0
                       ? (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec
                       : NAN);
       fputs("}", f);
@@ -206,29 +226,20 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
             ",\n  \"dynamic\": {\"rows_omitted_at_zero_drive_rate\": %zu, "
             "\"drive_work_Nmm\": ",
             res->omitted);
-    json_num(f, res->energy[0]);
+    fz_json_number(f, res->energy[0]);
     fputs(", \"elastic_energy_Nmm\": ", f);
-    json_num(f, res->energy[1]);
+    fz_json_number(f, res->energy[1]);
     fputs(", \"kinetic_energy_Nmm\": ", f);
-    json_num(f, res->energy[2]);
+    fz_json_number(f, res->energy[2]);
     fputs("}", f);
-  }
-  if (c->output.formats & FZ_FMT_JSON) {
-    columns_of(c, res, &cols);
-    fputs(",\n  \"columns\": [", f);
-    for (k = 0; k < cols.n; ++k)
-      fprintf(f, "%s\"%s\"", k ? ", " : "", cols.name[k]);
-    fputs("],\n  \"rows\": [", f);
-    for (i = 0; i < res->nsamples; ++i) {
-      fputs(i ? ",\n    [" : "\n    [", f);
-      for (k = 0; k < cols.n; ++k) {
-        fputs(k ? ", " : "", f);
-        json_num(f, value(&res->samples[i], cols.slot[k]));
-      }
-      fputc(']', f);
-    }
-    fputs("\n  ]", f);
   }
   fputs("\n}\n", f);
   return ferror(f) ? FZ_WRITE_IO : 0;
+}
+
+int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
+  int rc = fz_json_begin(f, c, res);
+  for (size_t i = 0; rc == 0 && i < res->nsamples; ++i)
+    rc = fz_json_row(f, c, res, &res->samples[i], i);
+  return rc ? rc : fz_json_end(f, c, res);
 }
