@@ -34,13 +34,16 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
                           file, pv->mark.line, pv->mark.col, t->name, pv->name,
                           t->nparams ? list : "none");
     }
-    if (!(pv->value >= t->params[i].min && pv->value <= t->params[i].max))
+    if (!(pv->value >= t->params[i].min && pv->value <= t->params[i].max)) {
+      char v[32], lo[32], hi[32];
       return fz_error_set(err, -1,
-                          "%s:%u:%u: %s = %g %s is outside the valid range "
-                          "[%g, %g] of hinge '%s'",
+                          "%s:%u:%u: %s = %s %s is outside the valid range "
+                          "[%s, %s] of hinge '%s'",
                           file, pv->mark.line, pv->mark.col, pv->name,
-                          pv->value, t->params[i].unit, t->params[i].min,
-                          t->params[i].max, t->name);
+                          fz_exact(pv->value, v), t->params[i].unit,
+                          fz_exact(t->params[i].min, lo),
+                          fz_exact(t->params[i].max, hi), t->name);
+    }
     values[i] = pv->value;
   }
   return 0;

@@ -22,6 +22,11 @@ extern "C" {
 #define FZ_NAME_MAX 64
 /** Most hinge parameters one case may set. */
 #define FZ_MAX_PARAMS 32
+/** Most output rows of one case (output.every against the drive). */
+#define FZ_MAX_ROWS 1000000
+/** Most steps of one path: the static walk at solver.max_step, or the
+ * dynamic run's time steps at solver.time_step. */
+#define FZ_MAX_STEPS 1000000
 
 /** Position of a node in the scenario file, 1-based. */
 typedef struct fz_mark {

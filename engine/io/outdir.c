@@ -669,6 +669,12 @@ int fz_outdir_remove(fz_outdir *d, const char *name, fz_error *err) {
   if (unlinkat(dirfd, base, 0) != 0 && errno != ENOENT)
     return fz_error_set(err, -1, "cannot remove %s/%s: %s", d->path, name,
                         replace_reason(dirfd, errno));
+  /* Gone: no longer a stale file of the earlier run. */
+  for (size_t i = 0; i < d->nprev; ++i)
+    if (strcmp(d->prev[i], name) == 0) {
+      free(d->prev[i]);
+      d->prev[i--] = d->prev[--d->nprev];
+    }
   return 0;
 }
 

@@ -50,6 +50,7 @@ typedef struct ctx {
   const char *text;
   size_t len;
   size_t nnodes;
+  fz_mark dmarks[8][8]; /* where defaults: set each key (line 0: not) */
 } ctx;
 
 static void node_free(node *n) {
@@ -669,7 +670,8 @@ enum {
   NSECT
 };
 enum { NKEYMAX = 6 };
-enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1 };
+enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1, K_DURATION = 2 };
+enum { K_KIND = 0, K_MAX_STEP = 3, K_TIME_STEP = 4, K_EVERY = 0 };
 
 static const sectdef sections[NSECT] = {
     {"material", material_keys, material_names},
@@ -1007,6 +1009,51 @@ static fz_mark first_set(fz_mark a, fz_mark b, fz_mark fallback) {
   return a.line ? a : b.line ? b : fallback;
 }
 
+/* Where a key was set: in the case, else in defaults, else the case. */
+static fz_mark key_mark(const ctx *c, fz_mark (*marks)[NKEYMAX], int si,
+                        int ki, const fz_case *cs) {
+  return first_set(marks[si][ki], c->dmarks[si][ki], cs->mark);
+}
+
+/* Nothing accepted runs unbounded: the rows a case writes, the steps of
+ * the path and the time steps of a dynamic run are bounded, and the
+ * message says what was asked and what would do. */
+static int check_limits(ctx *c, const fz_case *cs,
+                        fz_mark (*marks)[NKEYMAX]) {
+  const double span = fabs(cs->drive.to_deg - cs->drive.from_deg);
+  const double rows = floor(span / cs->output.every_deg) + 2.0;
+  if (!(rows <= FZ_MAX_ROWS))
+    return fail(c, key_mark(c, marks, S_OUTPUT, K_EVERY, cs),
+                "case '%s': output.every = %g deg asks for %.3g rows over "
+                "the %g deg of the drive; the limit is %d rows a case "
+                "(every >= %.3g deg)",
+                cs->name, cs->output.every_deg, rows, span, FZ_MAX_ROWS,
+                span / (FZ_MAX_ROWS - 2));
+  if (cs->solver.kind == FZ_SOLVER_STATIC) {
+    /* The walk goes from the reference (0 deg) to from, then to to. */
+    const double path = fabs(cs->drive.from_deg) + span;
+    const double steps = path / cs->solver.max_step_deg;
+    if (!(steps <= FZ_MAX_STEPS))
+      return fail(c, key_mark(c, marks, S_SOLVER, K_MAX_STEP, cs),
+                  "case '%s': solver.max_step = %g deg needs at least "
+                  "%.3g steps for the %g deg of the path; the limit is %d "
+                  "(max_step >= %.3g deg)",
+                  cs->name, cs->solver.max_step_deg, steps, path,
+                  FZ_MAX_STEPS, path / FZ_MAX_STEPS);
+  } else if (cs->solver.time_step > 0.0) {
+    const double steps = cs->drive.duration / cs->solver.time_step;
+    if (!(steps <= FZ_MAX_STEPS))
+      return fail(c, key_mark(c, marks, S_SOLVER, K_TIME_STEP, cs),
+                  "case '%s': solver.time_step = %g s needs %.3g time "
+                  "steps for the %g s of the drive; the limit is %d "
+                  "(time_step >= %.3g s; the default, duration / 1000, "
+                  "resolves the paper's drive)",
+                  cs->name, cs->solver.time_step, steps, cs->drive.duration,
+                  FZ_MAX_STEPS, cs->drive.duration / FZ_MAX_STEPS);
+  }
+  return 0;
+}
+
 static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
   fz_mark marks[NSECT][NKEYMAX];
   const node *name = NULL, *hinge = NULL;
@@ -1061,7 +1108,7 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
         "case '%s': drive.from and drive.to are both %g deg (the "
         "drive must move)",
         cs->name, cs->drive.from_deg);
-  return 0;
+  return check_limits(c, cs, marks);
 }
 
 static int ascii_casecmp(const char *a, const char *b) {
@@ -1094,7 +1141,7 @@ static int load_defaults(ctx *c, const node *v, fz_case *tmpl) {
     if (map_key(c, k, defaults_names, "in defaults", &sn) < 0)
       return -1;
     si = section_index(k);
-    if (apply_section(c, si, v->kid[i + 1], tmpl, NULL) < 0)
+    if (apply_section(c, si, v->kid[i + 1], tmpl, c->dmarks[si]) < 0)
       return -1;
   }
   return 0;

@@ -385,10 +385,12 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
     const fz_param *pd = &type->params[i];
     const double v = params ? params[i] : pd->def;
     if (!(isfinite(v) && v >= pd->min && v <= pd->max)) {
+      char sv[32], lo[32], hi[32];
       fz_error_set(err, -1,
-                   "hinge '%s': parameter %s = %g %s is outside its range "
-                   "[%g, %g]",
-                   type->name, pd->name, v, pd->unit, pd->min, pd->max);
+                   "hinge '%s': parameter %s = %s %s is outside its range "
+                   "[%s, %s]",
+                   type->name, pd->name, fz_exact(v, sv), pd->unit,
+                   fz_exact(pd->min, lo), fz_exact(pd->max, hi));
       free(b);
       fz_model_free(m);
       return NULL;

@@ -181,10 +181,24 @@ static int step(dyn *w, double t, double h, fz_error *err) {
     refresh = !refresh ? (nrm > 0.1 * prev) : 0;
     prev = nrm;
   }
-  fz_error_set(err, -1,
-               "dynamic step at t = %.6g s (theta %.6g deg) did not converge "
-               "even with steps of %.3g s: last update %.3g",
-               t + h, w->x[w->m->body_off + 2] / DEG, h, w->last_update);
+  {
+    /* Steps far below what the drive needs (the default is 1/1000 of it)
+     * leave Newton's updates to round-off: say so, it is the usual cause. */
+    const double hset = w->opt->time_step;
+    char hint[256] = "";
+    if (hset > 0.0 && hset < 1e-5 * w->drive->duration)
+      snprintf(hint, sizeof hint,
+               "; likely cause: solver.time_step = %g s is far below what "
+               "the %g s drive needs, and round-off then decides Newton's "
+               "updates (use a larger time_step; the default is duration / "
+               "1000)",
+               hset, w->drive->duration);
+    fz_error_set(err, -1,
+                 "dynamic step at t = %.6g s (theta %.6g deg) did not "
+                 "converge even with steps of %.3g s: last update %.3g%s",
+                 t + h, w->x[w->m->body_off + 2] / DEG, h, w->last_update,
+                 hint);
+  }
   /* Back to the state at t, for a retry with smaller steps. */
   memcpy(w->x, w->xn, N * sizeof *w->x);
   memcpy(w->v, w->vn, n * sizeof *w->v);

@@ -1,5 +1,7 @@
 #include <config.h>
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "error_util.h"
@@ -21,4 +23,14 @@ void fz_error_prefix(fz_error *err, const char *fmt, ...) {
   memcpy(err->msg, tmp, sizeof tmp);
   if (err->status >= 0)
     err->status = -1;
+}
+
+const char *fz_exact(double v, char buf[32]) {
+  /* The shortest of %.15g, %.16g, %.17g that reads back as v. */
+  for (int prec = 15; prec <= 17; ++prec) {
+    snprintf(buf, 32, "%.*g", prec, v);
+    if (strtod(buf, NULL) == v)
+      break;
+  }
+  return buf;
 }

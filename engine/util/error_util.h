@@ -11,4 +11,8 @@ __attribute__((format(printf, 2, 3)))
 #endif
 void fz_error_prefix(fz_error *err, const char *fmt, ...);
 
+/* @p v with as many digits as it takes to read back exactly (so a value
+ * just outside a range never prints as the range's end); returns @p buf. */
+const char *fz_exact(double v, char buf[32]);
+
 #endif
