@@ -250,11 +250,31 @@ static void built_free(built_cases *b) {
  * model build (thickness laws, constraints). The models are kept in @p b
  * for `run`, so that nothing small is built twice (up to KEEP_UNKNOWNS;
  * NULL entries are to be rebuilt); with @p b NULL each is freed at once. */
+/* Discretisations finer than this are checked at this many control points
+ * per beam: everything a check can find (plugin, parameters, thickness
+ * laws, constraints, quadrature) does not depend on the number, and
+ * building 4 096 large models only to throw them away took minutes. */
+#define CHECK_CONTROL_POINTS 256
+
+/* What a check learned beyond "ok". */
+typedef struct check_stats {
+  int reduced;          /* cases checked at CHECK_CONTROL_POINTS */
+  double unknowns;      /* in all, at full size (estimated for reduced) */
+} check_stats;
+
+/* Validate everything but the solve: scenario, plugins, parameters, and the
+ * model build (thickness laws, constraints). The models are kept in @p b
+ * for `run`, so that nothing small is built twice (up to KEEP_UNKNOWNS;
+ * NULL entries are built when their turn comes); with @p b NULL each is
+ * freed at once. A case with more than CHECK_CONTROL_POINTS per beam is
+ * built at that size: its full model only when it will be kept. */
 static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
-                          built_cases *b) {
+                          built_cases *b, check_stats *cs) {
   fz_error err = {0};
   fz_scenario *s = fz_scenario_load(file, &err);
   built_cases local = {0};
+  check_stats st = {0, 0.0};
+  size_t kept = 0;
   if (!s) {
     fprintf(stderr, "%s\n", err.msg);
     return EXIT_FAIL;
@@ -267,9 +287,15 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
     fz_scenario_free(s);
     return EXIT_FAIL;
   }
-  size_t kept = 0;
   for (int i = 0; i < s->ncases; ++i) {
-    fz_model *m = fz_case_build(&s->cases[i], r, file, &local.res[i], &err);
+    fz_case small = s->cases[i];
+    const int full_cp = small.disc.control_points;
+    const int reduce = full_cp > CHECK_CONTROL_POINTS;
+    fz_model *m;
+    double unknowns;
+    if (reduce)
+      small.disc.control_points = CHECK_CONTROL_POINTS;
+    m = fz_case_build(&small, r, file, &local.res[i], &err);
     if (!m) {
       fprintf(stderr, "%s\n", err.msg);
       built_free(&local);
@@ -277,16 +303,38 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
       return EXIT_FAIL;
     }
     local.n = i + 1;
-    kept += local.res[i].ndof + local.res[i].nconstraints;
-    if (b && kept <= KEEP_UNKNOWNS)
-      local.models[i] = m;
-    else
+    /* Two coordinates per control point and beam, body 2's three, the
+     * constraint rows: scaled from the small model when reduced. */
+    unknowns = (double)local.res[i].ndof + (double)local.res[i].nconstraints;
+    if (reduce) {
+      unknowns = ((double)local.res[i].ndof - 3.0) * full_cp /
+                     CHECK_CONTROL_POINTS +
+                 3.0 + (double)local.res[i].nconstraints;
+      ++st.reduced;
       fz_model_free(m);
+      m = NULL;
+      if (b && kept + unknowns <= KEEP_UNKNOWNS &&
+          !(m = fz_case_build(&s->cases[i], r, file, &local.res[i], &err))) {
+        fprintf(stderr, "%s\n", err.msg);
+        built_free(&local);
+        fz_scenario_free(s);
+        return EXIT_FAIL;
+      }
+    }
+    st.unknowns += unknowns;
+    if (b && m && kept + unknowns <= KEEP_UNKNOWNS) {
+      local.models[i] = m;
+      kept += (size_t)unknowns;
+    } else {
+      fz_model_free(m);
+    }
   }
   if (b)
     *b = local;
   else
     built_free(&local);
+  if (cs)
+    *cs = st;
   *out = s;
   return EXIT_OK;
 }
@@ -294,15 +342,22 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
 static int cmd_check(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
+  check_stats st;
   int rc;
   if (o->nargs != 1)
     return usage_error("check needs one scenario file", NULL);
   if (!(r = open_registry(o, 0)))
     return EXIT_FAIL;
-  rc = check_scenario(o->args[0], r, &s, NULL);
-  if (rc == EXIT_OK && !o->quiet)
-    printf("%s: ok, %d case%s\n", o->args[0], s->ncases,
+  rc = check_scenario(o->args[0], r, &s, NULL, &st);
+  if (rc == EXIT_OK && !o->quiet) {
+    printf("%s: ok, %d case%s", o->args[0], s->ncases,
            s->ncases == 1 ? "" : "s");
+    if (st.reduced)
+      printf(" (%d checked with %d control points per beam: a run builds "
+             "them at full size, %.3g unknowns in all)",
+             st.reduced, CHECK_CONTROL_POINTS, st.unknowns);
+    printf("\n");
+  }
   fz_scenario_free(s);
   fz_registry_free(r);
   return rc;
@@ -470,7 +525,7 @@ static int cmd_run(const options *o) {
     return usage_error("run needs one scenario file", NULL);
   if (!(r = open_registry(o, 0)))
     return EXIT_FAIL;
-  rc = check_scenario(o->args[0], r, &s, &b);
+  rc = check_scenario(o->args[0], r, &s, &b, NULL);
   if (rc != EXIT_OK) {
     fz_registry_free(r);
     return rc;
