@@ -164,6 +164,10 @@ TESTS += tests/stress/t-stress
 check_PROGRAMS += tests/stress/t-drives
 tests_stress_t_drives_LDADD = $(TEST_LDADD)
 TESTS += tests/stress/t-drives
+# Units: E and depth from 1e-300 to 1e300, the same solution.
+check_PROGRAMS += tests/stress/t-units
+tests_stress_t_units_LDADD = $(TEST_LDADD)
+TESTS += tests/stress/t-units
 # Distinct models in distinct threads, bit-identical to serial.
 check_PROGRAMS += tests/stress/t-threads
 tests_stress_t_threads_CFLAGS = $(AM_CFLAGS) -pthread

@@ -33,7 +33,9 @@ typedef struct fz_path_point {
   int iterations;   /**< Newton iterations of the step that reached it */
   double residual;  /**< scaled residual norm at convergence */
   const double *q;  /**< generalised coordinates, valid during the callback */
-  const double *lambda; /**< multipliers, valid during the callback */
+  const double *lambda; /**< multipliers divided by E * depth (the solver
+                             works in units of the section's stiffness),
+                             valid during the callback; torque is in N mm */
   double time;          /**< s (dynamic mode; the static solver leaves 0) */
   int nfreq;            /**< natural frequencies computed (0 or FZ_NFREQ) */
   double freq[3];       /**< lowest natural frequencies, Hz */

@@ -73,15 +73,17 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
   }
   /* The Hessian of the Lagrangian U - lambda . Phi (the KKT matrix's upper
    * left block), and the mass matrix. */
+  /* In physical units: the public Hessian is, the multipliers and the
+   * stored mass matrix are in units of E * depth. */
   fz_model_hessian(m, x, Kf->data);
   for (size_t i = 0; i < nc; ++i)
-    nlam[i] = -x[n + i];
+    nlam[i] = -m->stiff * x[n + i];
   fz_model_constraint_hessian_add(m, x, nlam, Kf->data);
   if (fz_mat_ref_dense_init(&mref, Mf->data, n, Mf->tda) < 0) {
     rc = fz_error_set(err, -1, "out of memory for the modal analysis");
     goto done;
   }
-  fz_model_mass_add(m, 1.0, &mref);
+  fz_model_mass_add(m, m->stiff, &mref);
   fz_model_constraint_jacobian(m, x, J);
   for (size_t i = 0; i < nc; ++i)
     for (size_t j = 0; j < n; ++j)

@@ -4,6 +4,7 @@
  * build callback has returned, because knots depend on where the joins are. */
 #include <config.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,8 @@
 #include "util/error_util.h"
 
 #define MAX_SPLINES 16
+/* Largest axial-over-bending stiffness ratio 12 (L/t)^2 accepted. */
+#define SLENDER_MAX 5e10
 #define MAX_ITEMS 64
 
 typedef struct clamp_rec {
@@ -237,10 +240,30 @@ static int model_finalize(fz_model *m, const fz_builder *b,
           breaks[w++] = breaks[k];
       nb = w;
     }
-    rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, mat->E, depth,
-                      disc, breaks, nb, err);
+    rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0, 1.0, disc,
+                      breaks, nb, err);
     if (rc < 0)
       return rc;
+    {
+      /* Axial over bending stiffness is 12 (L/t)^2: beyond ~5e10 double
+       * precision cannot resolve the bending (measured on the leaf: the
+       * stiffness is 2.6e-5 off at 1.3e10, 1.4e-4 at 3e10, and the KKT
+       * matrix singular at 1.2e11), whatever the units. */
+      const fz_beam *bm = &m->beams[i];
+      double tmin = HUGE_VAL;
+      for (int k = 0; k <= 1000; ++k)
+        tmin = fmin(tmin, fz_beam_thickness(bm, bm->L * k / 1000.0));
+      if (12.0 * (bm->L / tmin) * (bm->L / tmin) > SLENDER_MAX)
+        return fz_error_set(
+            err, -1,
+            "spline %s: length over thickness %.3g (%.3g mm / %.3g mm) is "
+            "beyond what double precision resolves: the axial stiffness is "
+            "12 (L/t)^2 = %.2g times the bending one, at most %.0e can be "
+            "solved (L/t up to about %.0f)",
+            bm->label, bm->L / tmin, bm->L, tmin,
+            12.0 * (bm->L / tmin) * (bm->L / tmin), SLENDER_MAX,
+            sqrt(SLENDER_MAX / 12.0));
+    }
     m->off[i] = m->ndof;
     m->ndof += 2 * (size_t)m->beams[i].n;
     if (m->beams[i].L > m->lscale)
@@ -365,6 +388,16 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
                  mat->E, depth);
     return NULL;
   }
+  /* The solution scales with E * depth, which must be a normal double. */
+  if (!(mat->E * depth >= DBL_MIN && mat->E * depth <= DBL_MAX)) {
+    fz_error_set(err, -1,
+                 "E * depth = %g MPa * %g mm is %s the range of double "
+                 "precision (%g to %g N/mm): torques in these units cannot "
+                 "be represented; choose other units",
+                 mat->E, depth, mat->E * depth < DBL_MIN ? "below" : "above",
+                 DBL_MIN, DBL_MAX);
+    return NULL;
+  }
   b = calloc(1, sizeof *b);
   m = calloc(1, sizeof *m);
   if (!b || !m) {
@@ -374,6 +407,8 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
     return NULL;
   }
   m->type = type;
+  m->stiff = mat->E * depth;
+  m->depth = depth;
   m->params = calloc(type->nparams ? type->nparams : 1, sizeof *m->params);
   if (!m->params) {
     free(b);
@@ -459,9 +494,8 @@ double fz_model_spline_thickness(const fz_model *m, int i, double s0) {
   return fz_beam_thickness(&m->beams[i], s0);
 }
 double fz_model_spline_EI(const fz_model *m, int i, double s0) {
-  const fz_beam *bm = &m->beams[i];
-  const double t = fz_beam_thickness(bm, s0);
-  return bm->E * bm->depth * t * t * t / 12.0;
+  const double t = fz_beam_thickness(&m->beams[i], s0);
+  return m->stiff * t * t * t / 12.0;
 }
 double fz_model_length_scale(const fz_model *m) {
   return m->lscale;
@@ -483,13 +517,15 @@ double fz_model_energy(const fz_model *m, const double *q) {
   double U = 0.0;
   for (int i = 0; i < m->nsplines; ++i)
     U += fz_beam_energy(&m->beams[i], q + m->off[i]);
-  return U;
+  return m->stiff * U;
 }
 
 void fz_model_gradient(const fz_model *m, const double *q, double *g) {
   memset(g, 0, m->ndof * sizeof *g);
   for (int i = 0; i < m->nsplines; ++i)
     fz_beam_gradient_add(&m->beams[i], q + m->off[i], g + m->off[i]);
+  for (size_t k = 0; k < m->ndof; ++k)
+    g[k] *= m->stiff;
 }
 
 int fz_mat_ref_dense_init(fz_mat_ref *M, double *a, size_t n, size_t ld) {
@@ -526,6 +562,8 @@ void fz_model_hessian(const fz_model *m, const double *q, double *H) {
   memset(H, 0, m->ndof * m->ndof * sizeof *H);
   for (int i = 0; i < m->nsplines; ++i)
     fz_beam_hessian_add(&m->beams[i], q + m->off[i], &ref, m->off[i], NULL);
+  for (size_t k = 0; k < m->ndof * m->ndof; ++k)
+    H[k] *= m->stiff;
   fz_mat_ref_dense_clear(&ref);
 }
 
@@ -750,14 +788,16 @@ int fz_model_set_mass(fz_model *m, double density, const fz_body2 *b2,
           : mass * (b2->width * b2->width + b2->height * b2->height) / 12.0;
   if (!isfinite(mass) || !isfinite(inertia))
     return fz_error_set(err, -1, "body 2: non-finite mass or inertia");
+  /* In the solver's units (divided by E * depth, like the stiffness); the
+   * beams are built with depth 1. */
   for (int i = 0; i < m->nsplines; ++i) {
     t.off = m->off[i];
-    fz_beam_mass(&m->beams[i], density, triplet_add, &t);
+    fz_beam_mass(&m->beams[i], density * m->depth / m->stiff, triplet_add, &t);
   }
   t.off = 0;
-  triplet_add(&t, m->body_off, m->body_off, mass);
-  triplet_add(&t, m->body_off + 1, m->body_off + 1, mass);
-  triplet_add(&t, m->body_off + 2, m->body_off + 2, inertia);
+  triplet_add(&t, m->body_off, m->body_off, mass / m->stiff);
+  triplet_add(&t, m->body_off + 1, m->body_off + 1, mass / m->stiff);
+  triplet_add(&t, m->body_off + 2, m->body_off + 2, inertia / m->stiff);
   /* Merge duplicates row by row: bucket the entries by row, then sum each
    * row's entries by column (few per row: a dense scratch row indexed by
    * column, reset after each row). */
@@ -850,7 +890,7 @@ double fz_model_kinetic_energy(const fz_model *m, const double *v) {
     const size_t i = m->mass_i[e], j = m->mass_j[e];
     T += (i == j ? 0.5 : 1.0) * m->mass_v[e] * v[i] * v[j];
   }
-  return T;
+  return m->stiff * T;
 }
 
 /* ---- the KKT pattern ------------------------------------------------------

@@ -24,6 +24,13 @@ struct fz_model {
   double origin[2];   /* body-2 frame origin in the reference configuration */
   double pivot[2];
   double lscale;
+  /* E * depth (N/mm): the beams are built with E = depth = 1, so the
+   * solver works in units of the section's stiffness, where its numbers do
+   * not depend on E or depth (the solution scales exactly with them);
+   * energies, forces, multipliers and the mass matrix are divided by it,
+   * and what leaves the model (torque, public energies) is multiplied. */
+  double stiff;
+  double depth; /* mm */
   /* Mass matrix (dynamic mode and frequencies only): upper triangle and
    * diagonal as triplets; body 2 is a block centred on its frame origin. */
   size_t mass_nnz;

@@ -14,7 +14,7 @@ void fz_path_point_set(const fz_model *m, const double *x, double theta,
                        const double d2[3], fz_path_point *pt) {
   memset(pt, 0, sizeof *pt);
   pt->theta = theta;
-  pt->torque = x[m->ndof + m->nc - 1];
+  pt->torque = m->stiff * x[m->ndof + m->nc - 1];
   fz_model_reference_point(m, x, pt->z);
   fz_model_frame_origin(m, x, pt->origin);
   pt->q = x;
@@ -27,7 +27,7 @@ void fz_path_point_set(const fz_model *m, const double *x, double theta,
     const double rx = m->ref_body[0], ry = m->ref_body[1];
     const double R1[2] = {-s * rx - c * ry, c * rx - s * ry};
     const double R0[2] = {c * rx - s * ry, s * rx + c * ry};
-    pt->dtorque = dtorque;
+    pt->dtorque = m->stiff * dtorque;
     pt->dz[0] = d1[0] + d1[2] * R1[0];
     pt->dz[1] = d1[1] + d1[2] * R1[1];
     if (pt->order >= 2) {

@@ -368,7 +368,7 @@ int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,
       goto done;
   }
   if (energy) {
-    energy[0] = w.work;
+    energy[0] = m->stiff * w.work; /* the multipliers are in E * depth */
     energy[1] = fz_model_energy(m, w.x);
     energy[2] = fz_model_kinetic_energy(m, w.v);
   }

@@ -500,7 +500,8 @@ static int walk_to(walk *w, double *theta, double target, double *h,
             "solver failed at theta = %.6g deg (step %.3g deg, %d Newton "
             "iterations): last update %.3g, force residual %.3g N, constraint "
             "residual %.3g mm (scaled %.3g); likely cause: %s",
-            th1 / DEG, step / DEG, iters, w->last_update, w->res_force,
+            th1 / DEG, step / DEG, iters, w->last_update,
+            w->m->stiff * w->res_force,
             w->res_constraint, res, cause(status));
       /* The next try starts from the saved point with a shorter step:
        * from its tangent (still in w->tan) while the history fills, or
