@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #ifndef FZ_PLUGINDIR
 #define FZ_PLUGINDIR "/usr/local/lib/flexzoo/plugins"
@@ -42,6 +43,7 @@ typedef struct fz_problem_priv {
   fz_plugin_problem pub;
   char *file;
   char *reason;
+  char *name;
 } fz_problem_priv;
 
 /* A growable array of pointers: entries never move once handed out. */
@@ -55,6 +57,7 @@ struct fz_registry {
   fz_ptrvec scanned;  /* char *, realpath of every directory scanned */
   fz_ptrvec entries;  /* fz_entry_priv * */
   fz_ptrvec problems; /* fz_problem_priv * */
+  int allow_insecure;
 };
 
 static int ptrvec_push(fz_ptrvec *pv, void *p) {
@@ -85,6 +88,8 @@ static char *str_dup(const char *s) {
     memcpy(d, s, n);
   return d;
 }
+
+static int has_suffix(const char *s, const char *suf);
 
 /* ------------------------------------------------------------ checking --- */
 
@@ -213,6 +218,7 @@ void fz_registry_free(fz_registry *r) {
     fz_problem_priv *p = r->problems.v[i];
     free(p->file);
     free(p->reason);
+    free(p->name);
   }
   ptrvec_free_all(&r->entries);
   ptrvec_free_all(&r->problems);
@@ -234,21 +240,67 @@ int fz_registry_add_dir(fz_registry *r, const char *dir, fz_error *err) {
   return 0;
 }
 
-static int add_problem(fz_registry *r, const char *file, const char *reason) {
+void fz_registry_allow_insecure(fz_registry *r, int allow) {
+  if (r)
+    r->allow_insecure = allow != 0;
+}
+
+static int add_problem_named(fz_registry *r, const char *file,
+                             const char *reason, const char *name, int kind) {
   fz_problem_priv *p = calloc(1, sizeof *p);
   if (!p)
     return -1;
   p->file = str_dup(file);
   p->reason = str_dup(reason);
-  if (!p->file || !p->reason || ptrvec_push(&r->problems, p) < 0) {
+  p->name = name ? str_dup(name) : NULL;
+  if (!p->file || !p->reason || (name && !p->name) ||
+      ptrvec_push(&r->problems, p) < 0) {
     free(p->file);
     free(p->reason);
+    free(p->name);
     free(p);
     return -1;
   }
   p->pub.file = p->file;
   p->pub.reason = p->reason;
+  p->pub.name = p->name;
+  p->pub.kind = kind;
   return 0;
+}
+
+static int add_problem(fz_registry *r, const char *file, const char *reason) {
+  return add_problem_named(r, file, reason, NULL, FZ_PLUGIN_REFUSED);
+}
+
+/* The file's stem as a hinge name: "dir/two_flexure_cross.la" ->
+ * "two-flexure-cross". */
+static void stem_name(const char *file, char *out, size_t size) {
+  const char *base = strrchr(file, '/');
+  size_t i = 0;
+  base = base ? base + 1 : file;
+  for (; base[i] && base[i] != '.' && i + 1 < size; ++i)
+    out[i] = base[i] == '_' ? '-' : base[i];
+  out[i] = '\0';
+}
+
+const fz_plugin_problem *fz_registry_refused(const fz_registry *r,
+                                             const char *name) {
+  char stem[FZ_HINGE_NAME_MAX + 2];
+  if (!r || !name)
+    return NULL;
+  for (size_t i = 0; i < r->problems.n; ++i) {
+    const fz_problem_priv *p = r->problems.v[i];
+    if (p->pub.kind == FZ_PLUGIN_REFUSED && p->name &&
+        strcmp(p->name, name) == 0)
+      return &p->pub;
+  }
+  for (size_t i = 0; i < r->problems.n; ++i) {
+    const fz_problem_priv *p = r->problems.v[i];
+    stem_name(p->file, stem, sizeof stem);
+    if (p->pub.kind == FZ_PLUGIN_REFUSED && strcmp(stem, name) == 0)
+      return &p->pub;
+  }
+  return NULL;
 }
 
 const fz_plugin_entry *fz_registry_find(const fz_registry *r,
@@ -263,11 +315,72 @@ const fz_plugin_entry *fz_registry_find(const fz_registry *r,
   return NULL;
 }
 
+/* Anyone may write @p path (o+w, and not a sticky directory's own entry
+ * bit we care about): it could hold anyone's code. */
+static int world_writable(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 && (st.st_mode & S_IWOTH) != 0;
+}
+
+/* Why @p file must not be loaded: it, its directory, or (for a libtool
+ * .la file) the shared object it names may be written by anyone. Checked
+ * before loading, since loading runs the module's constructors. */
+static int insecure(const char *file, char *reason, size_t size) {
+  char dir[4096], lib[4096 + 300], line[512];
+  const char *slash = strrchr(file, '/');
+  FILE *la;
+  if ((size_t)(slash ? slash - file : 1) >= sizeof dir)
+    return 0;
+  if (slash) {
+    memcpy(dir, file, (size_t)(slash - file));
+    dir[slash - file] = '\0';
+  } else {
+    snprintf(dir, sizeof dir, ".");
+  }
+  if (world_writable(dir)) {
+    snprintf(reason, size,
+             "its directory %.800s may be written by anyone (mode o+w): "
+             "refused, anyone could have put code there "
+             "(--allow-insecure-plugins loads it anyway)",
+             dir);
+    return 1;
+  }
+  if (world_writable(file)) {
+    snprintf(reason, size,
+             "the file may be written by anyone (mode o+w): refused "
+             "(--allow-insecure-plugins loads it anyway)");
+    return 1;
+  }
+  /* dlname='x.so' in a .la: the object is beside it or in .libs/. */
+  if (has_suffix(file, ".la") && (la = fopen(file, "r"))) {
+    while (fgets(line, sizeof line, la)) {
+      char name[256];
+      if (sscanf(line, "dlname='%255[^']'", name) != 1 || !name[0])
+        continue;
+      for (int k = 0; k < 2; ++k) {
+        snprintf(lib, sizeof lib, "%s/%s%s", dir, k ? ".libs/" : "", name);
+        if (world_writable(lib)) {
+          snprintf(reason, size,
+                   "the shared object %.900s it loads may be written by "
+                   "anyone "
+                   "(mode o+w): refused (--allow-insecure-plugins loads it "
+                   "anyway)",
+                   lib);
+          fclose(la);
+          return 1;
+        }
+      }
+    }
+    fclose(la);
+  }
+  return 0;
+}
+
 /* Open @p file and validate its descriptor. On refusal, @p reason holds why
  * (without the file name) and the module is already closed. Returns 1 when
  * loaded, 0 when refused, -1 when out of memory. */
 static int try_load(fz_registry *r, const char *file, char *reason,
-                    size_t reason_size) {
+                    size_t reason_size, char *declared, int *kind) {
   lt_dladvise advise;
   lt_dlhandle h = NULL;
   const fz_hinge_type *t;
@@ -277,6 +390,10 @@ static int try_load(fz_registry *r, const char *file, char *reason,
   const char *le;
 
   reason[0] = '\0';
+  declared[0] = '\0';
+  *kind = FZ_PLUGIN_REFUSED;
+  if (!r->allow_insecure && insecure(file, reason, reason_size))
+    return 0; /* never loaded: its constructors would already have run */
   lt_dlerror(); /* forget any stale error */
   if (lt_dladvise_init(&advise) != 0) {
     le = lt_dlerror();
@@ -302,6 +419,11 @@ static int try_load(fz_registry *r, const char *file, char *reason,
     lt_dlclose(h);
     return 0;
   }
+  /* The name it declares, when the descriptor is large enough to hold one
+   * (only for messages: printable() makes any bytes safe). */
+  if (t->size >= offsetof(fz_hinge_type, name) + sizeof t->name && t->name &&
+      t->abi_major == FZ_PLUGIN_ABI_MAJOR)
+    printable(declared, FZ_HINGE_NAME_MAX + 2, t->name);
   if (fz_hinge_type_check(t, &cerr) < 0) {
     snprintf(reason, reason_size, "%s", cerr.msg);
     lt_dlclose(h);
@@ -311,8 +433,10 @@ static int try_load(fz_registry *r, const char *file, char *reason,
   if (other) {
     /* Format before closing: t->name lives in the module. */
     snprintf(reason, reason_size,
-             "duplicate hinge name '%s' (already loaded from %s)", t->name,
-             other->file);
+             "duplicate hinge name '%s' (already loaded from %s): shadowed, "
+             "the module found first on the search path is the one used",
+             t->name, other->file);
+    *kind = FZ_PLUGIN_SHADOWED;
     lt_dlclose(h);
     return 0;
   }
@@ -333,20 +457,47 @@ static int try_load(fz_registry *r, const char *file, char *reason,
   return 1;
 }
 
+/* @p path made absolute against the working directory, links left as
+ * they are (NULL when out of memory or without a working directory). */
+static char *absolute(const char *path) {
+  char cwd[4096];
+  char *abs;
+  size_t n;
+  if (path[0] == '/')
+    return str_dup(path);
+  if (!getcwd(cwd, sizeof cwd))
+    return NULL;
+  n = strlen(cwd) + 1 + strlen(path) + 1;
+  if ((abs = malloc(n)))
+    snprintf(abs, n, "%s/%s", cwd, path);
+  return abs;
+}
+
+/* Load @p file (by its absolute path), recording a problem
+ * when refused; 1 loaded, 0 refused, -1 out of memory. */
+static int load_recorded(fz_registry *r, const char *file, char *reason,
+                         size_t size) {
+  char declared[FZ_HINGE_NAME_MAX + 2];
+  char *abs = absolute(file);
+  const char *f = abs ? abs : file;
+  int kind, rc = try_load(r, f, reason, size, declared, &kind);
+  if (rc == 0 && add_problem_named(r, f, reason,
+                                   declared[0] ? declared : NULL, kind) < 0)
+    rc = -1;
+  free(abs);
+  return rc;
+}
+
 int fz_registry_load_file(fz_registry *r, const char *file, fz_error *err) {
   char reason[FZ_ERROR_MAX];
   int rc;
   if (!r || !file || !file[0])
     return fz_error_set(err, -1, "no plugin file given");
-  rc = try_load(r, file, reason, sizeof reason);
+  rc = load_recorded(r, file, reason, sizeof reason);
   if (rc < 0)
     return fz_error_set(err, -1, "%s: out of memory", file);
-  if (rc == 0) {
-    fz_error_set(err, -1, "%s: %s", file, reason);
-    if (add_problem(r, file, reason) < 0)
-      return fz_error_set(err, -1, "%s: out of memory", file);
-    return -1;
-  }
+  if (rc == 0)
+    return fz_error_set(err, -1, "%s: %s", file, reason);
   return 0;
 }
 
@@ -470,11 +621,9 @@ static int scan_dir(fz_registry *r, const char *dir, fz_error *err) {
       rc = fz_error_set(err, -1, "out of memory");
       break;
     }
-    if (is_regular_file(path)) {
-      int lr = try_load(r, path, reason, sizeof reason);
-      if (lr < 0 || (lr == 0 && add_problem(r, path, reason) < 0))
-        rc = fz_error_set(err, -1, "out of memory");
-    }
+    if (is_regular_file(path) && load_recorded(r, path, reason,
+                                               sizeof reason) < 0)
+      rc = fz_error_set(err, -1, "out of memory");
     free(path);
   }
   ptrvec_free_all(&names);

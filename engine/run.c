@@ -126,12 +126,25 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
       strncat(list, fz_registry_get(reg, j)->type->name,
               sizeof list - strlen(list) - 1);
     }
-    fz_error_set(err, -1, "%s:%u:%u: no hinge plugin named '%s' (found: %s)",
-                 file, c->plugin_mark.line, c->plugin_mark.col, c->plugin,
-                 list[0] ? list : "none");
+    {
+      /* A module that declared the name (or is named after it) but was
+       * refused: say why, not only that it is missing. */
+      const fz_plugin_problem *p = fz_registry_refused(reg, c->plugin);
+      if (p)
+        fz_error_set(err, -1,
+                     "%s:%u:%u: no hinge plugin named '%s': the module %s was "
+                     "refused: %s",
+                     file, c->plugin_mark.line, c->plugin_mark.col, c->plugin,
+                     p->file, p->reason);
+      else
+        fz_error_set(err, -1,
+                     "%s:%u:%u: no hinge plugin named '%s' (found: %s)", file,
+                     c->plugin_mark.line, c->plugin_mark.col, c->plugin,
+                     list[0] ? list : "none");
+    }
     return NULL;
   }
-  snprintf(res->plugin_file, sizeof res->plugin_file, "%s", pe->file);
+  res->plugin_file = pe->file;
   res->type = pe->type;
   if (pe->type->nparams > sizeof res->params / sizeof res->params[0]) {
     fz_error_set(err, -1, "%s: too many parameters", pe->file);

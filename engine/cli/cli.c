@@ -35,6 +35,8 @@ static const char usage_text[] =
     "  --clean              remove files of an earlier run in DIR that this\n"
     "                       run did not write again (the manifest's stale)\n"
     "  --plugin-dir DIR     search DIR for plugins first (repeatable)\n"
+    "  --allow-insecure-plugins  load plugins from files or directories\n"
+    "                       anyone may write (refused by default)\n"
     "  -q, --quiet          no progress messages\n"
     "  -h, --help           this text\n"
     "  -V, --version        version\n"
@@ -57,7 +59,7 @@ static double clock_s(clockid_t id) {
 typedef struct options {
   const char *outdir;
   const char *dirs[32];
-  int ndirs, quiet, clean;
+  int ndirs, quiet, clean, insecure;
   const char *command;
   const char *args[8];
   int nargs;
@@ -87,6 +89,8 @@ static int parse_args(int argc, char **argv, options *o) {
       o->quiet = 1;
     } else if (strcmp(a, "--clean") == 0) {
       o->clean = 1;
+    } else if (strcmp(a, "--allow-insecure-plugins") == 0) {
+      o->insecure = 1;
     } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0 ||
                strcmp(a, "--plugin-dir") == 0) {
       if (i + 1 >= argc)
@@ -127,6 +131,7 @@ static fz_registry *open_registry(const options *o, int warn) {
     fprintf(stderr, "flexzoo: %s\n", err.msg);
     return NULL;
   }
+  fz_registry_allow_insecure(r, o->insecure);
   for (int i = 0; i < o->ndirs; ++i)
     if (fz_registry_add_dir(r, o->dirs[i], &err) < 0) {
       fprintf(stderr, "flexzoo: %s\n", err.msg);
@@ -138,12 +143,18 @@ static fz_registry *open_registry(const options *o, int warn) {
     fz_registry_free(r);
     return NULL;
   }
-  if (warn)
-    for (size_t i = 0; i < fz_registry_problem_count(r); ++i) {
-      const fz_plugin_problem *p = fz_registry_problem(r, i);
+  /* A module shadowed by another of its name is always worth a word (a
+   * plugin on the path can replace a shipped one); the other refusals are
+   * listed by `list`, and by every command that asks for the plugin. */
+  for (size_t i = 0; i < fz_registry_problem_count(r); ++i) {
+    const fz_plugin_problem *p = fz_registry_problem(r, i);
+    if (p->kind == FZ_PLUGIN_SHADOWED)
+      fprintf(stderr, "flexzoo: warning: plugin %s: %s\n", p->file,
+              p->reason);
+    else if (warn)
       fprintf(stderr, "flexzoo: warning: refused plugin %s: %s\n", p->file,
               p->reason);
-    }
+  }
   return r;
 }
 
@@ -199,9 +210,16 @@ static int cmd_describe(const options *o) {
     return EXIT_FAIL;
   e = fz_registry_find(r, o->args[0]);
   if (!e) {
-    fprintf(stderr,
-            "flexzoo: no hinge plugin named '%s' (see 'flexzoo list')\n",
-            o->args[0]);
+    const fz_plugin_problem *p = fz_registry_refused(r, o->args[0]);
+    if (p)
+      fprintf(stderr,
+              "flexzoo: no hinge plugin named '%s': the module %s was "
+              "refused: %s\n",
+              o->args[0], p->file, p->reason);
+    else
+      fprintf(stderr,
+              "flexzoo: no hinge plugin named '%s' (see 'flexzoo list')\n",
+              o->args[0]);
     fz_registry_free(r);
     return EXIT_FAIL;
   }
@@ -662,20 +680,33 @@ static int cmd_run(const options *o) {
   return rc;
 }
 
+/* What was printed must have been written: a full disk or a closed pipe
+ * on standard output is a failure, not exit 0. */
+static int finish_stdout(int rc) {
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "flexzoo: writing standard output: %s\n",
+            strerror(errno ? errno : EIO));
+    return rc ? rc : EXIT_FAIL;
+  }
+  return rc;
+}
+
 int main(int argc, char **argv) {
   options o;
   int rc;
   program_start = clock_s(CLOCK_MONOTONIC);
   rc = parse_args(argc, argv, &o);
   if (rc != 0)
-    return rc < 0 ? EXIT_OK : rc;
+    return rc < 0 ? finish_stdout(EXIT_OK) : rc;
   if (strcmp(o.command, "list") == 0)
-    return o.nargs ? usage_error("list takes no argument", NULL) : cmd_list(&o);
-  if (strcmp(o.command, "describe") == 0)
-    return cmd_describe(&o);
-  if (strcmp(o.command, "check") == 0)
-    return cmd_check(&o);
-  if (strcmp(o.command, "run") == 0)
-    return cmd_run(&o);
-  return usage_error("unknown command", o.command);
+    rc = o.nargs ? usage_error("list takes no argument", NULL) : cmd_list(&o);
+  else if (strcmp(o.command, "describe") == 0)
+    rc = cmd_describe(&o);
+  else if (strcmp(o.command, "check") == 0)
+    rc = cmd_check(&o);
+  else if (strcmp(o.command, "run") == 0)
+    rc = cmd_run(&o);
+  else
+    return usage_error("unknown command", o.command);
+  return finish_stdout(rc);
 }

@@ -14,7 +14,9 @@
  * newer minor, a descriptor smaller than ABI 1.0's, a missing required
  * field (name, description, build callback, a parameter name or unit), an
  * inconsistent parameter table (default outside its range, duplicate
- * parameter), or a name already taken by a module found earlier.
+ * parameter), a file or directory anyone may write (unless allowed), or a
+ * name already taken by a module found earlier (recorded as shadowed).
+ * Loaded modules are recorded by their absolute path.
  */
 #ifndef FLEXZOO_REGISTRY_H
 #define FLEXZOO_REGISTRY_H
@@ -33,16 +35,33 @@ typedef struct fz_plugin_entry {
   const char *file;          /**< the file it came from */
 } fz_plugin_entry;
 
+/** What kind of problem a module had. */
+enum fz_plugin_problem_kind {
+  FZ_PLUGIN_REFUSED = 0, /**< not loaded: broken, wrong ABI, insecure, ... */
+  FZ_PLUGIN_SHADOWED = 1 /**< its name was taken by a module found earlier
+                              on the search path, which is the one used */
+};
+
 /** One refused module. */
 typedef struct fz_plugin_problem {
-  const char *file;   /**< the file refused */
+  const char *file;   /**< the file refused (absolute when it could be
+                           resolved) */
   const char *reason; /**< why */
+  const char *name;   /**< the hinge name it declares, NULL if unknown */
+  int kind;           /**< enum fz_plugin_problem_kind */
 } fz_plugin_problem;
 
 /** New, empty registry (nothing scanned yet). */
 fz_registry *fz_registry_new(fz_error *err);
 /** Free a registry and unload its modules (NULL is fine). */
 void fz_registry_free(fz_registry *r);
+
+/**
+ * Load modules from directories or files that anyone may write (mode o+w)
+ * too; by default they are refused, since anyone could have put code
+ * there (call before scan).
+ */
+void fz_registry_allow_insecure(fz_registry *r, int allow);
 
 /** Add a search directory ahead of FLEXZOO_PLUGIN_PATH (call before scan). */
 int fz_registry_add_dir(fz_registry *r, const char *dir, fz_error *err);
@@ -63,6 +82,14 @@ const fz_plugin_entry *fz_registry_get(const fz_registry *r, size_t i);
 
 /** Loaded plugin by name, or NULL. */
 const fz_plugin_entry *fz_registry_find(const fz_registry *r, const char *name);
+
+/**
+ * Why no plugin named @p name was loaded, if a module was refused that
+ * declares that name or whose file is named after it ("two_flexure_cross.la"
+ * for "two-flexure-cross"); NULL otherwise.
+ */
+const fz_plugin_problem *fz_registry_refused(const fz_registry *r,
+                                             const char *name);
 
 /** Modules refused while scanning. */
 size_t fz_registry_problem_count(const fz_registry *r);

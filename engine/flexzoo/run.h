@@ -52,7 +52,8 @@ typedef struct fz_run_result {
   double time_solve;         /**< s CPU of the calling thread, the solver's walk
                                   with the quantities */
   double wall_build, wall_solve; /**< s wall clock of the same */
-  char plugin_file[1024];
+  const char *plugin_file; /**< absolute path, the registry's (valid while
+                                 the registry lives) */
   const fz_hinge_type *type; /**< the plugin's descriptor */
   double params[64];         /**< parameter values used, table order */
   int dynamic;               /**< 1: the dynamic solver ran */

@@ -95,7 +95,7 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
   fputs(",\n  \"hinge\": {\"plugin\": ", f);
   fz_json_string(f, c->plugin);
   fputs(", \"file\": ", f);
-  fz_json_string(f, res->plugin_file);
+  fz_json_string(f, res->plugin_file ? res->plugin_file : "");
   fputs(", \"params\": {", f);
   if (res->type)
     for (k = 0; k < res->type->nparams; ++k) {
