@@ -228,6 +228,10 @@ dist_check_SCRIPTS += tests/unit/t-layers.sh tests/unit/t-exports.sh
 TESTS += tests/cli/t-cli.sh
 dist_check_SCRIPTS += tests/cli/t-cli.sh
 
+# Output nobody can corrupt (issue 12): links, interrupts, reuse, limits.
+TESTS += tests/cli/t-integrity.sh
+dist_check_SCRIPTS += tests/cli/t-integrity.sh
+
 # The paper's figures: gnuplot scripts beside the data, and their pictures.
 TESTS += tests/cli/t-plots.sh
 dist_check_SCRIPTS += tests/cli/t-plots.sh

@@ -557,6 +557,20 @@ static int cmd_run(const options *o) {
     fz_registry_free(r);
     return EXIT_FAIL;
   }
+  /* The plots directory too, when there will be plots (a link there is
+   * refused now, not after the cases have been solved). */
+  for (int i = 0; i < s->ncases; ++i)
+    if (s->cases[i].output.plots && (s->cases[i].output.formats & FZ_FMT_CSV)) {
+      if (fz_outdir_fd(d, FZ_PLOT_SUBDIR, &derr) < 0) {
+        fprintf(stderr, "flexzoo: %s\n", derr.msg);
+        fz_outdir_close(d);
+        built_free(&b);
+        fz_scenario_free(s);
+        fz_registry_free(r);
+        return EXIT_FAIL;
+      }
+      break;
+    }
   catch_signals(d);
   memset(&info, 0, sizeof info);
   info.scenario = o->args[0];

@@ -127,16 +127,18 @@ static int make_parents(const char *path) {
   return 0;
 }
 
-static const char *describe_open_error(int e) {
-  switch (e) {
-  case ELOOP:
-    return "it is a symbolic link (refused: an output directory is never "
-           "reached through one; give the link's target instead)";
-  case ENOTDIR:
+/* Why opening directory @p name (in @p dirfd, or by path) failed: O_NOFOLLOW
+ * with O_DIRECTORY reports a link as ENOTDIR on Linux, so look. */
+static const char *describe_open_error(int dirfd, const char *name, int e) {
+  struct stat st;
+  if ((e == ELOOP || e == ENOTDIR) &&
+      fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+      S_ISLNK(st.st_mode))
+    return "it is a symbolic link (refused: output is never written through "
+           "one; give the link's target instead)";
+  if (e == ENOTDIR)
     return "it exists and is not a directory";
-  default:
-    return strerror(e);
-  }
+  return strerror(e);
 }
 
 /* Descriptor of subdirectory @p name (created if missing, never through a
@@ -154,7 +156,7 @@ static int subdir_fd(fz_outdir *d, const char *name, fz_error *err) {
   fd = openat(d->fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0)
     return fz_error_set(err, -1, "cannot open %s/%s: %s", d->path, name,
-                        describe_open_error(errno));
+                        describe_open_error(d->fd, name, errno));
   snprintf(d->sub[d->nsub].name, sizeof d->sub[0].name, "%s", name);
   d->sub[d->nsub].fd = fd;
   d->sub[d->nsub].scratch[0] = '\0';
@@ -353,7 +355,7 @@ fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
   d->fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (d->fd < 0) {
     fz_error_set(err, -1, "cannot use output directory %s: %s", path,
-                 describe_open_error(errno));
+                 describe_open_error(AT_FDCWD, path, errno));
     fz_outdir_close(d);
     return NULL;
   }
@@ -361,7 +363,7 @@ fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
                      O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (d->lockfd < 0) {
     fz_error_set(err, -1, "cannot lock output directory %s (%s): %s", path,
-                 FZ_LOCK_NAME, describe_open_error(errno));
+                 FZ_LOCK_NAME, describe_open_error(d->fd, FZ_LOCK_NAME, errno));
     fz_outdir_close(d);
     return NULL;
   }

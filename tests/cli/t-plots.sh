@@ -243,8 +243,9 @@ ok $? "plots without CSV output: exit 0, no plots directory (nothing to read)"
 
 mkdir -p "$tmp/blocked" && : >"$tmp/blocked/plots"
 fz blocked run "$tmp/all.yaml" -o "$tmp/blocked"
-[ $rc -eq 1 ] && grep 'flexzoo: plots failed: .*plots' "$tmp/blocked.err" >/dev/null
-ok $? "a file in the way of DIR/plots: exit 1 with a message naming it"
+[ $rc -eq 1 ] && grep 'flexzoo: .*/plots: it exists and is not a directory' "$tmp/blocked.err" >/dev/null &&
+  [ ! -e "$tmp/blocked/leaf.csv" ]
+ok $? "a file in the way of DIR/plots: exit 1 with a message naming it, before any case is solved"
 diag "$tmp/blocked.err"
 
 fz quiet -q run "$tmp/all.yaml" -o "$tmp/quiet"
