@@ -41,7 +41,8 @@ static const char usage_text[] =
     "  -h, --help           this text\n"
     "  -V, --version        version\n"
     "\n"
-    "environment: FLEXZOO_PLUGIN_PATH (colon-separated plugin directories)\n"
+    "environment: FLEXZOO_PLUGIN_PATH (colon-separated plugin directories),\n"
+    "  FLEXZOO_GNUPLOT (the gnuplot to draw with)\n"
     "exit status: 0 ok, 1 scenario or solver error, 2 usage error\n";
 
 /* When main() started (CLOCK_MONOTONIC, s), for the fixed costs in
@@ -641,15 +642,19 @@ static int cmd_run(const options *o) {
   if (rc == EXIT_OK && any_plots) {
     /* Scripts first (they need only the CSVs), then the pictures. */
     fz_error err = {0};
+    /* FLEXZOO_GNUPLOT overrides the gnuplot found at configure time (one
+     * installed since, or another version). */
+    const char *env = getenv("FLEXZOO_GNUPLOT");
+    const char *gnuplot = env && *env ? env : FZ_GNUPLOT;
     const int n = fz_plot_write_scripts(s, d, &err);
-    if (n < 0 || (n > 0 && FZ_GNUPLOT[0] &&
-                  fz_plot_render(d, FZ_GNUPLOT, &signal_child, &err) < 0)) {
+    if (n < 0 || (n > 0 && gnuplot[0] &&
+                  fz_plot_render(d, gnuplot, &signal_child, &err) < 0)) {
       fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
       rc = EXIT_FAIL;
     } else if (n == 0 && !o->quiet) {
       fprintf(stderr, "flexzoo: no plots: no case with plots has CSV output "
                       "of a quantity the figures show\n");
-    } else if (!FZ_GNUPLOT[0] && !o->quiet) {
+    } else if (!gnuplot[0] && !o->quiet) {
       fprintf(stderr,
               "flexzoo: plots skipped: gnuplot not found at "
               "configure time; the scripts are in %s/" FZ_PLOT_SUBDIR

@@ -174,37 +174,36 @@ for sig in TERM INT; do
   ok $? "SIG$sig while writing: exit $want, no temporary left, every CSV whole and as the manifest lists it, not complete (exit $rc;$bad)"
 done
 
-if "$flexzoo" --version >/dev/null && command -v gnuplot >/dev/null 2>&1; then
-  "$flexzoo" run "$FZ_TOP_SRCDIR/share/scenarios/paper.yaml" -o "$tmp/gp" \
-    >"$tmp/gp.out" 2>"$tmp/gp.err" &
-  pid=$!
-  w=0 child=
-  while [ $w -lt 400 ] && [ -z "$child" ]; do
-    child=$(ps -o pid= --ppid $pid 2>/dev/null | tr -d ' ' | head -n 1)
-    [ -n "$child" ] || { sleep 0.02; w=$((w + 1)); }
-  done
-  if [ -n "$child" ]; then
-    kill -TERM $pid
-    wait $pid
-    rc=$?
-    sleep 0.3
-    # Dead but not yet reaped (a zombie, when no init reaps orphans) is
-    # stopped too.
-    alive=no
-    case $(ps -o stat= -p "$child" 2>/dev/null) in
-    Z*|'') ;;
-    *) alive=yes ;;
-    esac
-    left=$(find "$tmp/gp" -name '.*.tmp-*' -o -name '.scratch-*' | tr '\n' ' ')
-    [ $alive = no ] && [ -z "$left" ] && [ $rc -eq 143 ]
-    ok $? "SIGTERM while gnuplot draws: gnuplot stopped too, no scratch left, exit 143 (exit $rc, gnuplot alive: $alive, left: $left)"
-  else
-    wait $pid
-    skip "the plots were drawn before they could be interrupted" "SIGTERM while plotting"
-  fi
-else
-  skip "no gnuplot" "SIGTERM while plotting"
-fi
+# A gnuplot that takes its time (FLEXZOO_GNUPLOT): flexzoo is stopped while
+# it draws, and it must not live on writing into the output directory.
+cat >"$tmp/slow-gnuplot" <<EOF
+#!/bin/sh
+echo \$\$ >"$tmp/gnuplot.pid"
+sleep 5
+echo late >"$tmp/gp/plots/late-picture"
+EOF
+chmod 755 "$tmp/slow-gnuplot"
+FLEXZOO_GNUPLOT=$tmp/slow-gnuplot "$flexzoo" run "$tmp/plots.yaml" -o "$tmp/gp" \
+  >"$tmp/gp.out" 2>"$tmp/gp.err" &
+pid=$!
+w=0
+while [ $w -lt 200 ] && [ ! -s "$tmp/gnuplot.pid" ]; do
+  sleep 0.05; w=$((w + 1))
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+sleep 0.5
+child=$(cat "$tmp/gnuplot.pid" 2>/dev/null)
+alive=no
+case $(ps -o stat= -p "${child:-0}" 2>/dev/null) in
+Z*|'') ;;
+*) alive=yes ;;
+esac
+left=$(find "$tmp/gp" -name '.*.tmp-*' -o -name '.scratch-*' | tr '\n' ' ')
+[ -n "$child" ] && [ $alive = no ] && [ -z "$left" ] && [ $rc -eq 143 ]
+ok $? "SIGTERM while gnuplot draws: gnuplot stopped too, no scratch left, exit 143 (exit $rc, gnuplot alive: $alive, left: $left)"
+[ -n "$child" ] && kill "$child" 2>/dev/null
 
 # ------------------------------------------------ a reused directory -----
 fz reuse1 run "$tmp/leaf.yaml" -o "$tmp/re"
@@ -328,9 +327,10 @@ fz ofile run "$tmp/late.yaml" -o "$tmp/plainfile"
 [ $rc -eq 1 ] && has ofile "not a directory" && ! has ofile "solver failed"
 ok $? "-o naming a regular file: refused before any case is solved (exit $rc)"
 ln -s "$tmp/nowhere" "$tmp/dangling"
-fz odangle run "$tmp/leaf.yaml" -o "$tmp/dangling"
-[ $rc -eq 1 ] && has odangle "$tmp/dangling" && [ ! -e "$tmp/nowhere" ]
-ok $? "-o naming a dangling link: refused, nothing made at its target (exit $rc)"
+fz odangle run "$tmp/late.yaml" -o "$tmp/dangling"
+[ $rc -eq 1 ] && has odangle "$tmp/dangling" && has odangle "symbolic link" &&
+  ! has odangle "solver failed" && [ ! -e "$tmp/nowhere" ]
+ok $? "-o naming a dangling link: refused before any case is solved, nothing made at its target (exit $rc)"
 fz oempty run "$tmp/leaf.yaml" -o ''
 [ $rc -eq 2 ] && has oempty "must not be empty"
 ok $? "-o '': a usage error, exit 2 (exit $rc)"
@@ -348,6 +348,9 @@ for cmd in list "describe leaf" "check $tmp/leaf.yaml"; do
 done
 
 # ------------------------------------------------ bytes and numbers ------
+mkdir "$tmp/ww-rel"
+ln -s "$plugins/leaf.la" "$tmp/ww-rel/leaf.la"
+ln -s "$plugins/.libs" "$tmp/ww-rel/.libs"
 weird=$tmp/pl$(printf '\377')ugins
 mkdir "$weird"
 ln -s "$plugins/leaf.la" "$weird/leaf.la"
@@ -356,8 +359,10 @@ FLEXZOO_PLUGIN_PATH=$weird fz weird run "$tmp/leaf.yaml" -o "$tmp/weird"
 [ $rc -eq 0 ] && iconv -f UTF-8 -t UTF-8 "$tmp/weird/leaf.json" >/dev/null 2>&1 &&
   grep -q "$(printf 'pl\357\277\275ugins')" "$tmp/weird/leaf.json"
 ok $? "a plugin directory whose name is not UTF-8: CASE.json stays valid UTF-8 (U+FFFD)"
-grep -q '"file": "/' "$tmp/weird/leaf.json"
-ok $? "CASE.json records the plugin by its absolute path"
+(cd "$tmp" && FLEXZOO_PLUGIN_PATH=ww-rel "$flexzoo" run "$tmp/leaf.yaml" \
+  -o "$tmp/rel" >/dev/null 2>&1)
+grep -q "\"file\": \"$tmp/ww-rel/leaf.la\"" "$tmp/rel/leaf.json"
+ok $? "a relative FLEXZOO_PLUGIN_PATH: CASE.json records the plugin by its absolute path"
 scene ratio <<'EOF'
 flexzoo: 1
 cases:
