@@ -45,6 +45,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/numerics/solver_dynamic.c \
 	engine/numerics/modal.c \
 	engine/numerics/invariants.c \
+	engine/numerics/stress.c \
 	engine/io/scenario.c \
 	engine/io/output.c \
 	engine/io/numfmt.c engine/io/numfmt.h \

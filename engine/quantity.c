@@ -6,67 +6,85 @@
 #include <string.h>
 
 #include <flexzoo/invariants.h>
+#include <flexzoo/model.h>
 #include <flexzoo/quantity.h>
 
 #define STATIC_ONLY (1u << FZ_SOLVER_STATIC)
 #define ANY_SOLVER ((1u << FZ_SOLVER_STATIC) | (1u << FZ_SOLVER_DYNAMIC))
 
-static void fill_torque(const fz_path_point *pt, const double pivot[2],
+static void fill_torque(const fz_path_point *pt, const fz_quantity_env *env,
                         double *out) {
-  (void)pivot;
+  (void)env;
   out[0] = pt->torque;
 }
 
-static void fill_stiffness(const fz_path_point *pt, const double pivot[2],
+static void fill_stiffness(const fz_path_point *pt, const fz_quantity_env *env,
                            double *out) {
-  (void)pivot;
+  (void)env;
   out[0] = pt->order >= 1 ? pt->dtorque : NAN;
 }
 
-static void fill_fixed_centrode(const fz_path_point *pt, const double pivot[2],
-                                double *out) {
+static void fill_fixed_centrode(const fz_path_point *pt,
+                                const fz_quantity_env *env, double *out) {
   fz_invariants inv;
-  fz_invariants_compute(pt, pivot, &inv);
+  fz_invariants_compute(pt, env->pivot, &inv);
   out[0] = inv.c1[0];
   out[1] = inv.c1[1];
 }
 
-static void fill_moving_centrode(const fz_path_point *pt, const double pivot[2],
-                                 double *out) {
+static void fill_moving_centrode(const fz_path_point *pt,
+                                 const fz_quantity_env *env, double *out) {
   fz_invariants inv;
-  fz_invariants_compute(pt, pivot, &inv);
+  fz_invariants_compute(pt, env->pivot, &inv);
   out[0] = inv.c2[0];
   out[1] = inv.c2[1];
 }
 
-static void fill_icr_distance(const fz_path_point *pt, const double pivot[2],
-                              double *out) {
+static void fill_icr_distance(const fz_path_point *pt,
+                              const fz_quantity_env *env, double *out) {
   fz_invariants inv;
-  fz_invariants_compute(pt, pivot, &inv);
+  fz_invariants_compute(pt, env->pivot, &inv);
   out[0] = inv.icr_distance;
 }
 
-static void fill_inflection(const fz_path_point *pt, const double pivot[2],
+static void fill_inflection(const fz_path_point *pt, const fz_quantity_env *env,
                             double *out) {
   fz_invariants inv;
-  fz_invariants_compute(pt, pivot, &inv);
+  fz_invariants_compute(pt, env->pivot, &inv);
   out[0] = inv.inflection_diameter;
   out[1] = inv.inflection_centre[0];
   out[2] = inv.inflection_centre[1];
 }
 
-static void fill_reference_point(const fz_path_point *pt, const double pivot[2],
-                                 double *out) {
-  (void)pivot;
+static void fill_reference_point(const fz_path_point *pt,
+                                 const fz_quantity_env *env, double *out) {
+  (void)env;
   out[0] = pt->z[0];
   out[1] = pt->z[1];
 }
 
-static void fill_frequencies(const fz_path_point *pt, const double pivot[2],
-                             double *out) {
-  (void)pivot;
+static void fill_frequencies(const fz_path_point *pt,
+                             const fz_quantity_env *env, double *out) {
+  (void)env;
   for (int k = 0; k < FZ_NFREQ; ++k)
     out[k] = k < pt->nfreq ? pt->freq[k] : NAN;
+}
+
+static void fill_stress(const fz_path_point *pt, const fz_quantity_env *env,
+                        double *out) {
+  fz_strain_peak pk;
+  /* Section forces at an equilibrium; the spline's own strains in a
+   * dynamic run (inertia loads the beams everywhere). */
+  if (!pt->q ||
+      fz_model_strain_peak(env->model, pt->q, env->dynamic ? NULL : pt->lambda,
+                           &pk) < 0) {
+    out[0] = out[1] = out[2] = out[3] = NAN;
+    return;
+  }
+  out[0] = fz_model_E(env->model) * pk.strain;
+  out[1] = pk.strain;
+  out[2] = pk.beam;
+  out[3] = pk.s0;
 }
 
 static const fz_quantity_info table[] = {
@@ -159,7 +177,37 @@ static const fz_quantity_info table[] = {
      FZ_NFREQ,
      {"f1_Hz", "f2_Hz", "f3_Hz"},
      "",
-     fill_frequencies},
+     fill_frequencies,
+     0,
+     NULL},
+    {"stress",
+     FZ_Q_STRESS,
+     "largest surface stress and strain over the beams, and where: MPa, -, "
+     "the beam, mm",
+     FZ_NEED_STATE,
+     ANY_SOLVER,
+     NULL,
+     0,
+     4,
+     {"stress_max_MPa", "strain_max", "stress_beam", "stress_s0_mm"},
+     "",
+     fill_stress,
+     1u << 2,
+     NULL},
+    {"shape",
+     FZ_Q_SHAPE,
+     "the deformed hinge: centre line, surfaces, thickness and surface "
+     "stresses of every beam, in CASE-shape.csv",
+     FZ_NEED_STATE,
+     ANY_SOLVER,
+     NULL,
+     0,
+     0,
+     {NULL},
+     "fig-shape",
+     NULL,
+     0,
+     "-shape.csv"},
 };
 #define NROWS (sizeof table / sizeof table[0])
 

@@ -3,6 +3,8 @@
 #include <config.h>
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,10 +53,138 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
 
 typedef struct collect {
   fz_run_result *res;
+  const fz_case *c;
   unsigned quantities;
-  double pivot[2];
+  fz_quantity_env env;
+  long nstrain;  /* output points whose strain was checked */
   fz_sample row; /* the row in flight when rows are streamed */
 } collect;
+
+/* A warning of a kind (a short word), once per case; the caller prints
+ * them. */
+static void warn(fz_run_result *r, const char *kind, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void warn(fz_run_result *r, const char *kind, const char *fmt, ...) {
+  va_list ap;
+  for (int i = 0; i < r->nwarnings; ++i)
+    if (strcmp(r->warning_kind[i], kind) == 0)
+      return; /* once per kind */
+  if (r->nwarnings >= FZ_MAX_WARNINGS)
+    return;
+  snprintf(r->warning_kind[r->nwarnings], sizeof r->warning_kind[0], "%s",
+           kind);
+  va_start(ap, fmt);
+  vsnprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0], fmt, ap);
+  va_end(ap);
+}
+
+/* Strain and stress beyond what the model means (DESIGN.md §6.3): checked
+ * at output points, at most STRAIN_CHECKS of them spread over the path (the
+ * largest strain of a hinge comes with its largest rotation, and the
+ * check is not free), from the stress quantity when it was computed. */
+#define STRAIN_CHECKS 10
+#define STRAIN_MAX 0.02
+static void check_strain(collect *c, const fz_path_point *pt,
+                         const double *stress) {
+  fz_run_result *r = c->res;
+  const fz_case *cs = c->c;
+  const double span = fabs(cs->drive.to_deg - cs->drive.from_deg);
+  const long rows = (long)(span / cs->output.every_deg) + 1;
+  const long stride = rows / STRAIN_CHECKS > 1 ? rows / STRAIN_CHECKS : 1;
+  const double theta = pt->theta * (180.0 / M_PI);
+  const int last = fabs(theta - cs->drive.to_deg) < 1e-9 * (1.0 + span);
+  double strain, s0;
+  int beam;
+  if (!stress && (c->nstrain++ % stride) != 0 && !last)
+    return;
+  if (stress) {
+    strain = stress[1];
+    beam = (int)stress[2];
+    s0 = stress[3];
+  } else {
+    fz_strain_peak pk;
+    if (!pt->q ||
+        fz_model_strain_peak(c->env.model, pt->q,
+                             c->env.dynamic ? NULL : pt->lambda, &pk) < 0)
+      return;
+    strain = pk.strain;
+    beam = pk.beam;
+    s0 = pk.s0;
+  }
+  if (strain > STRAIN_MAX)
+    warn(r, "strain",
+         "strain %.3g %% at theta = %.6g deg (spline %s, s0 = %.4g mm) is "
+         "beyond the 2 %% of a linear material's small-strain range",
+         100.0 * strain, theta, fz_model_spline_label(c->env.model, beam), s0);
+  if (cs->material.yield_strength > 0.0 &&
+      fz_model_E(c->env.model) * strain >
+          cs->material.yield_strength * (1.0 + 1e-12))
+    warn(r, "yield",
+         "stress %.4g MPa at theta = %.6g deg (spline %s, s0 = %.4g mm) is "
+         "beyond the yield strength %g MPa",
+         fz_model_E(c->env.model) * strain, theta,
+         fz_model_spline_label(c->env.model, beam), s0,
+         cs->material.yield_strength);
+}
+
+/* The deformed hinge at @p pt for CASE-shape.csv: every beam at
+ * output.shape_points points, and each body's outline. */
+static int emit_shape(collect *c, const fz_path_point *pt) {
+  fz_run_result *r = c->res;
+  const fz_model *m = c->env.model;
+  const int n = c->c->output.shape_points;
+  fz_shape_row row;
+  memset(&row, 0, sizeof row);
+  row.theta_deg = pt->theta * (180.0 / M_PI);
+  for (int i = 0; i < fz_model_spline_count(m); ++i)
+    for (int k = 0; k < n; ++k) {
+      fz_spline_state st;
+      fz_model_spline_strain(m, pt->q, c->env.dynamic ? NULL : pt->lambda, i,
+                             (double)k / (n - 1), &st);
+      row.beam = i;
+      row.s0 = st.s0;
+      row.x = st.x[0];
+      row.y = st.x[1];
+      row.thickness = st.thickness;
+      row.stress_top = st.stress_top;
+      row.stress_bottom = st.stress_bottom;
+      memcpy(row.top, st.top, sizeof row.top);
+      memcpy(row.bottom, st.bottom, sizeof row.bottom);
+      if (r->shape_fn(&row, r->shape_ctx) != 0)
+        return -1;
+    }
+  for (int body = 0; body < 2; ++body) {
+    double seg[2][2];
+    if (fz_model_body_outline(m, pt->q, body, seg) < 0)
+      continue;
+    for (int e = 0; e < 2; ++e) {
+      memset(&row, 0, sizeof row);
+      row.theta_deg = pt->theta * (180.0 / M_PI);
+      row.beam = -1 - body;
+      row.s0 = e;
+      row.x = seg[e][0];
+      row.y = seg[e][1];
+      row.thickness = row.stress_top = row.stress_bottom = NAN;
+      row.top[0] = row.top[1] = row.bottom[0] = row.bottom[1] = NAN;
+      if (r->shape_fn(&row, r->shape_ctx) != 0)
+        return -1;
+    }
+  }
+  return 0;
+}
+
+/* Is @p theta_deg an angle of the shapes: from + k shape_every, or the
+ * end? */
+static int shape_angle(const fz_case *cs, double theta_deg) {
+  const double k =
+      (theta_deg - cs->drive.from_deg) / cs->output.shape_every_deg;
+  const double tol = 1e-9 * (1.0 + fabs(k));
+  return fabs(k - nearbyint(k)) < tol ||
+         fabs(theta_deg - cs->drive.to_deg) < 1e-9 * (1.0 + fabs(theta_deg));
+}
 
 static int on_point(const fz_path_point *pt, void *ctx) {
   collect *c = ctx;
@@ -85,13 +215,81 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     s->v[i] = NAN;
   for (size_t i = 0; i < fz_quantity_count(); ++i) {
     const fz_quantity_info *q = fz_quantity_get(i);
-    if (c->quantities & q->bit)
-      q->fill(pt, c->pivot, s->v + fz_quantity_slot(q));
+    if ((c->quantities & q->bit) && q->fill)
+      q->fill(pt, &c->env, s->v + fz_quantity_slot(q));
   }
+  check_strain(c, pt,
+               (c->quantities & FZ_Q_STRESS)
+                   ? s->v + fz_quantity_slot(fz_quantity_by_bit(FZ_Q_STRESS))
+                   : NULL);
   if (r->row_fn && r->row_fn(s, r->row_ctx) != 0)
     return -1;
   ++r->nsamples;
+  if ((c->quantities & FZ_Q_SHAPE) && r->shape_fn && pt->q &&
+      shape_angle(c->c, s->theta_deg) && emit_shape(c, pt) < 0)
+    return -1;
   return 0;
+}
+
+/* A beam outside slender-beam theory. For a section of (nearly) constant
+ * thickness the measure is t/L, beyond 0.1; for a notch it is the neck's
+ * thickness over the root radius of its profile, rho = 2 / t''(neck) (R for a
+ * circle, a^2/b for an ellipse): t/L of a notch's thick ends means nothing,
+ * and the beam model's stiffness errs by about 0.4 t/rho (DESIGN.md 6.5), 5 %
+ * from t/rho = 0.13, where the warning starts. */
+static void check_slender(fz_run_result *res, const fz_model *m) {
+  enum { N = 400 };
+  for (int i = 0; i < fz_model_spline_count(m); ++i) {
+    const double L = fz_model_spline_length(m, i);
+    double tmax = 0.0, tmin = HUGE_VAL, at_max = 0.0, at_min = 0.0;
+    int kmin = 0;
+    for (int k = 0; k <= N; ++k) {
+      const double s0 = L * k / N, t = fz_model_spline_thickness(m, i, s0);
+      if (t > tmax) {
+        tmax = t;
+        at_max = s0;
+      }
+      if (t < tmin) {
+        tmin = t;
+        at_min = s0;
+        kmin = k;
+      }
+    }
+    if (tmax > 1.05 * tmin && kmin > 0 && kmin < N) {
+      /* A neck inside the beam: its root radius from the profile's second
+       * difference (exact for a parabola, O(h^2) otherwise). */
+      const double h = 1e-3 * L;
+      const double d2 =
+          (fz_model_spline_thickness(m, i, at_min + h) - 2.0 * tmin +
+           fz_model_spline_thickness(m, i, at_min - h)) /
+          (h * h);
+      const double rho = d2 > 0.0 ? 2.0 / d2 : HUGE_VAL;
+      if (tmin > 0.13 * rho)
+        warn(res, "slender",
+             "spline %s has a neck %.3g mm thick at s0 = %.4g mm with a "
+             "profile root radius of %.4g mm: t/rho = %.3g is beyond the 0.13 "
+             "where the beam model's stiffness errs by 5 %%",
+             fz_model_spline_label(m, i), tmin, at_min, rho, tmin / rho);
+    } else if (tmax > 0.1 * L) {
+      warn(res, "slender",
+           "spline %s is %.3g mm thick at s0 = %.4g mm over %.4g mm of length: "
+           "t/L = %.3g is beyond the 0.1 of slender-beam theory",
+           fz_model_spline_label(m, i), tmax, at_max, L, tmax / L);
+    }
+  }
+}
+
+/* The allowable stress reached: g = strain / allowable strain - 1. */
+typedef struct yield_ctx {
+  double allow; /* allowable strain: yield / (safety factor E) */
+} yield_ctx;
+
+static double yield_event(const fz_model *m, const double *x, void *ctx) {
+  const yield_ctx *y = ctx;
+  fz_strain_peak pk;
+  if (fz_model_strain_peak(m, x, x + fz_model_ndof(m), &pk) < 0)
+    return NAN;
+  return pk.strain / y->allow - 1.0;
 }
 
 int fz_case_check_solver(const fz_case *c, const char *file, fz_error *err) {
@@ -174,6 +372,21 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
     return NULL;
   }
   res->ndof = fz_model_ndof(m);
+  res->nsplines = fz_model_spline_count(m) < 16 ? fz_model_spline_count(m) : 16;
+  for (int i = 0; i < res->nsplines; ++i) {
+    const char *l = fz_model_spline_label(m, i);
+    size_t k = 0;
+    for (; l[k] && k + 1 < sizeof res->spline_label[i]; ++k) {
+      const char ch = l[k];
+      res->spline_label[i][k] = (ch >= 'a' && ch <= 'z') ||
+                                        (ch >= 'A' && ch <= 'Z') ||
+                                        (ch >= '0' && ch <= '9') || ch == '.' ||
+                                        ch == '_' || ch == '-'
+                                    ? ch
+                                    : '_';
+    }
+    res->spline_label[i][k] = '\0';
+  }
   res->nconstraints = fz_model_nconstraints(m);
   res->order = fz_quantities_order(c->output.quantities);
   res->dynamic = c->solver.kind == FZ_SOLVER_DYNAMIC;
@@ -189,17 +402,47 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
   collect col;
   int rc;
 
-  fz_model_pivot(m, col.pivot);
+  fz_path_event ev;
+  yield_ctx yc;
+  const int yield = c->material.yield_strength > 0.0;
+
+  memset(&col, 0, sizeof col);
+  fz_model_pivot(m, col.env.pivot);
+  col.env.model = m;
+  col.env.dynamic = res->dynamic;
   col.res = res;
+  col.c = c;
   col.quantities = c->output.quantities;
+  res->allowable_deg = NAN;
+  res->stress_ratio_max = NAN;
+  memset(&ev, 0, sizeof ev);
+  if (yield && !res->dynamic) {
+    /* The allowable rotation: the stress's first reaching of yield over
+     * the safety factor, located on the path. */
+    yc.allow = c->material.yield_strength /
+               (c->material.safety_factor * fz_model_E(m));
+    ev.g = yield_event;
+    ev.ctx = &yc;
+    ev.stop = c->output.stop_at_yield;
+  } else if (yield) {
+    warn(res, "dynamic-yield",
+         "the allowable rotation is located by the quasi-static "
+         "solver only (this is a dynamic run)");
+  }
+  check_slender(res, m);
   t0 = fz_threadtime();
   w0 = fz_walltime();
   if (res->dynamic)
     rc = fz_dynamic_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
                         on_point, &col, &res->stats, res->energy, err);
   else
-    rc = fz_static_run(m, &c->solver, &c->drive, c->output.every_deg, flags,
-                       on_point, &col, &res->stats, err);
+    rc = fz_static_run_events(m, &c->solver, &c->drive, c->output.every_deg,
+                              flags, on_point, &col, ev.g ? &ev : NULL,
+                              &res->stats, err);
+  if (ev.g) {
+    res->allowable_deg = ev.found ? ev.theta * (180.0 / M_PI) : NAN;
+    res->stress_ratio_max = ev.gmax + 1.0;
+  }
   res->time_solve = fz_threadtime() - t0;
   res->wall_solve = fz_walltime() - w0;
   if (rc < 0) {

@@ -2,8 +2,8 @@
 #include <config.h>
 
 #include <errno.h>
-#include <signal.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -150,8 +150,7 @@ static fz_registry *open_registry(const options *o, int warn) {
   for (size_t i = 0; i < fz_registry_problem_count(r); ++i) {
     const fz_plugin_problem *p = fz_registry_problem(r, i);
     if (p->kind == FZ_PLUGIN_SHADOWED)
-      fprintf(stderr, "flexzoo: warning: plugin %s: %s\n", p->file,
-              p->reason);
+      fprintf(stderr, "flexzoo: warning: plugin %s: %s\n", p->file, p->reason);
     else if (warn)
       fprintf(stderr, "flexzoo: warning: refused plugin %s: %s\n", p->file,
               p->reason);
@@ -277,8 +276,8 @@ static void built_free(built_cases *b) {
 
 /* What a check learned beyond "ok". */
 typedef struct check_stats {
-  int reduced;          /* cases checked at CHECK_CONTROL_POINTS */
-  double unknowns;      /* in all, at full size (estimated for reduced) */
+  int reduced;     /* cases checked at CHECK_CONTROL_POINTS */
+  double unknowns; /* in all, at full size (estimated for reduced) */
 } check_stats;
 
 /* Validate everything but the solve: scenario, plugins, parameters, and the
@@ -326,9 +325,9 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
      * constraint rows: scaled from the small model when reduced. */
     unknowns = (double)local.res[i].ndof + (double)local.res[i].nconstraints;
     if (reduce) {
-      unknowns = ((double)local.res[i].ndof - 3.0) * full_cp /
-                     CHECK_CONTROL_POINTS +
-                 3.0 + (double)local.res[i].nconstraints;
+      unknowns =
+          ((double)local.res[i].ndof - 3.0) * full_cp / CHECK_CONTROL_POINTS +
+          3.0 + (double)local.res[i].nconstraints;
       ++st.reduced;
       fz_model_free(m);
       m = NULL;
@@ -421,9 +420,10 @@ typedef struct case_out {
   fz_outdir *d;
   const fz_case *c;
   fz_run_result *res;
-  fz_outfile *csv, *json;
-  int status; /* FZ_WRITE_* of the first failure, 0 */
-  int err_no; /* its errno */
+  fz_outfile *csv, *json, *shape;
+  long shape_rows;
+  int status;         /* FZ_WRITE_* of the first failure, 0 */
+  int err_no;         /* its errno */
   const char *failed; /* the file that failed */
 } case_out;
 
@@ -431,8 +431,8 @@ static int stream_row(const fz_sample *row, void *ctx) {
   case_out *o = ctx;
   int rc = 0;
   errno = 0;
-  if (o->csv && (rc = fz_csv_row(fz_outfile_stream(o->csv), o->c, o->res,
-                                 row)) != 0)
+  if (o->csv &&
+      (rc = fz_csv_row(fz_outfile_stream(o->csv), o->c, o->res, row)) != 0)
     o->failed = "csv";
   else if ((rc = fz_json_row(fz_outfile_stream(o->json), o->c, o->res, row,
                              o->res->nsamples)) != 0)
@@ -444,16 +444,38 @@ static int stream_row(const fz_sample *row, void *ctx) {
   return rc;
 }
 
+static int stream_shape(const fz_shape_row *row, void *ctx) {
+  case_out *o = ctx;
+  int rc;
+  errno = 0;
+  if ((rc = fz_shape_row_write(fz_outfile_stream(o->shape), o->res, row))) {
+    o->failed = "shape.csv";
+    o->status = rc;
+    o->err_no = errno;
+  }
+  ++o->shape_rows;
+  return rc;
+}
+
 /* Open the case's files and write their headers; 0 or -1 (printed). */
 static int case_begin(case_out *o) {
   fz_error err = {0};
-  char file[FZ_NAME_MAX + 8];
+  char file[FZ_NAME_MAX + 16];
   if (o->c->output.formats & FZ_FMT_CSV) {
     snprintf(file, sizeof file, "%s.csv", o->c->name);
     if (!(o->csv = fz_outfile_create(o->d, file, &err)))
       goto fail;
     if (fz_csv_begin(fz_outfile_stream(o->csv), o->c, o->res) != 0)
       goto io;
+  }
+  if (o->c->output.quantities & FZ_Q_SHAPE) {
+    snprintf(file, sizeof file, "%s-shape.csv", o->c->name);
+    if (!(o->shape = fz_outfile_create(o->d, file, &err)))
+      goto fail;
+    if (fz_shape_begin(fz_outfile_stream(o->shape)) != 0)
+      goto io;
+    o->res->shape_fn = stream_shape;
+    o->res->shape_ctx = o;
   }
   snprintf(file, sizeof file, "%s.json", o->c->name);
   if (!(o->json = fz_outfile_create(o->d, file, &err)))
@@ -472,7 +494,8 @@ fail:
 drop:
   fz_outfile_abort(o->csv);
   fz_outfile_abort(o->json);
-  o->csv = o->json = NULL;
+  fz_outfile_abort(o->shape);
+  o->csv = o->json = o->shape = NULL;
   return -1;
 }
 
@@ -489,7 +512,17 @@ static int case_end(case_out *o, int ok) {
   if (!ok) {
     fz_outfile_abort(o->csv);
     fz_outfile_abort(o->json);
+    fz_outfile_abort(o->shape);
     return -1;
+  }
+  if (o->shape) {
+    fz_outfile_set_rows(o->shape, o->shape_rows);
+    if (fz_outfile_commit(o->shape, &err) < 0) {
+      fprintf(stderr, "flexzoo: %s\n", err.msg);
+      fz_outfile_abort(o->csv);
+      fz_outfile_abort(o->json);
+      return -1;
+    }
   }
   if (o->csv) {
     fz_outfile_set_rows(o->csv, rows);
@@ -500,7 +533,8 @@ static int case_end(case_out *o, int ok) {
     }
   }
   /* CASE.json holds the rows only when the formats list json. */
-  fz_outfile_set_rows(o->json, (o->c->output.formats & FZ_FMT_JSON) ? rows : -1);
+  fz_outfile_set_rows(o->json,
+                      (o->c->output.formats & FZ_FMT_JSON) ? rows : -1);
   if (fz_outfile_commit(o->json, &err) < 0) {
     fprintf(stderr, "flexzoo: %s\n", err.msg);
     rc = -1;
@@ -510,11 +544,11 @@ static int case_end(case_out *o, int ok) {
 
 /* A case that failed leaves no earlier file of its name. */
 static void remove_case_files(fz_outdir *d, const fz_case *c) {
-  static const char *const ext[] = {"csv", "json"};
+  static const char *const ext[] = {".csv", ".json", "-shape.csv"};
   for (size_t k = 0; k < sizeof ext / sizeof ext[0]; ++k) {
-    char file[FZ_NAME_MAX + 8];
+    char file[FZ_NAME_MAX + 16];
     fz_error err = {0};
-    snprintf(file, sizeof file, "%s.%s", c->name, ext[k]);
+    snprintf(file, sizeof file, "%s%s", c->name, ext[k]);
     if (fz_outdir_remove(d, file, &err) < 0)
       fprintf(stderr, "flexzoo: %s\n", err.msg);
   }
@@ -615,14 +649,24 @@ static int cmd_run(const options *o) {
                   "computed\n",
                   o->outdir, c->name, co.failed);
         else if (co.status)
-          fprintf(stderr, "flexzoo: writing %s/%s.%s: %s\n", o->outdir,
-                  c->name, co.failed, strerror(co.err_no));
+          fprintf(stderr, "flexzoo: writing %s/%s.%s: %s\n", o->outdir, c->name,
+                  co.failed, strerror(co.err_no));
         else
           fprintf(stderr, "%s\n", err.msg);
       } else if (progress) {
-        fprintf(stderr, " %zu rows, %.3g s CPU\n", res->nsamples,
+        fprintf(stderr, " %zu rows, %.3g s CPU", res->nsamples,
                 res->time_build + res->time_solve);
+        if (c->material.yield_strength > 0.0 && isfinite(res->allowable_deg))
+          fprintf(stderr, ", yields at %.6g deg", res->allowable_deg);
+        else if (c->material.yield_strength > 0.0)
+          fprintf(stderr, ", below yield (%.3g of the allowable stress)",
+                  res->stress_ratio_max);
+        fputc('\n', stderr);
       }
+      if (solved && !o->quiet)
+        for (int k = 0; k < res->nwarnings; ++k)
+          fprintf(stderr, "flexzoo: warning: case '%s': %s\n", c->name,
+                  res->warnings[k]);
       if (case_end(&co, solved) < 0)
         rc = EXIT_FAIL;
       any_plots |= solved && c->output.plots;

@@ -86,6 +86,58 @@ int fz_model_set_mass(fz_model *m, double density, const fz_body2 *body2,
 /** Kinetic energy 1/2 v^T M v of velocities v (length ndof), N mm. */
 double fz_model_kinetic_energy(const fz_model *m, const double *v);
 
+/** Young's modulus the model was built with, MPa. */
+double fz_model_E(const fz_model *m);
+/** The label a plugin gave spline @p i ("P", "Q", "beam"). */
+const char *fz_model_spline_label(const fz_model *m, int i);
+
+/** The largest surface strain over all beams (DESIGN.md §6.2). */
+typedef struct fz_strain_peak {
+  double strain; /**< max over beams and s0 of |eps| + |kappa| t / 2 */
+  int beam;      /**< the spline where it is */
+  double s0;     /**< and the reference arc length there, mm */
+} fz_strain_peak;
+
+/**
+ * The largest surface strain at state @p q: |eps ± kappa t/2| maximised over
+ * the reference arc length of every beam inside the knot spans (samples
+ * find the best spans, Brent's method the maximum in them). The stress is
+ * E times it. With the multipliers @p lambda of an equilibrium (as in
+ * fz_path_point), eps and kappa come from the section forces (the
+ * constraint forces beyond the section), as accurate as the solution;
+ * with NULL, from the spline itself. Returns 0, or -1 when not finite.
+ */
+int fz_model_strain_peak(const fz_model *m, const double *q,
+                         const double *lambda, fz_strain_peak *peak);
+
+/** A beam's section at one point of its reference length. */
+typedef struct fz_spline_state {
+  double s0;        /**< reference arc length, mm */
+  double x[2];      /**< centre-line point, mm */
+  double top[2];    /**< the surface on the left of the direction of the
+                         beam (its normal turned +90 deg from the tangent) */
+  double bottom[2]; /**< the surface on its right */
+  double thickness; /**< mm */
+  double eps, kappa; /**< axial strain, curvature (1/mm) */
+  double stress_top, stress_bottom; /**< E (eps -/+ kappa t/2), MPa */
+} fz_spline_state;
+
+/** The section of spline @p i at reference arc-length fraction @p at
+ * (@p lambda: as for fz_model_strain_peak). */
+void fz_model_spline_strain(const fz_model *m, const double *q,
+                            const double *lambda, int i, double at,
+                            fz_spline_state *out);
+
+/**
+ * The outline of body @p body (0 fixed, 1 driven) at state @p q, for
+ * pictures: the segment through the points where beams are clamped to it
+ * (along the clamp's edge when there is one point), a quarter of the
+ * hinge's length beyond them. Returns 0, or -1 when nothing is clamped
+ * to the body.
+ */
+int fz_model_body_outline(const fz_model *m, const double *q, int body,
+                          double seg[2][2]);
+
 /** Ideal pivot, mm. */
 void fz_model_pivot(const fz_model *m, double p[2]);
 /** Characteristic length (longest beam), mm, for scaled tolerances. */

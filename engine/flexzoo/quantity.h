@@ -36,7 +36,9 @@ enum fz_quantity {
   FZ_Q_ICR_DISTANCE = 1u << 4,    /**< icr_distance_mm */
   FZ_Q_INFLECTION = 1u << 5,      /**< inflection_diameter_mm, _cx_, _cy_ */
   FZ_Q_REFERENCE_POINT = 1u << 6, /**< refx_mm, refy_mm */
-  FZ_Q_FREQUENCIES = 1u << 7      /**< f1_Hz, f2_Hz, f3_Hz */
+  FZ_Q_FREQUENCIES = 1u << 7,     /**< f1_Hz, f2_Hz, f3_Hz */
+  FZ_Q_STRESS = 1u << 8,          /**< stress_max_MPa, strain_max, ... */
+  FZ_Q_SHAPE = 1u << 9            /**< CASE-shape.csv: the deformed hinge */
 };
 
 /** What a quantity needs from the solver at an output point. */
@@ -52,11 +54,18 @@ enum fz_quantity_need {
 /** Most values of one output row, all quantities together. */
 #define FZ_SAMPLE_MAX 64
 
+/** What a quantity's function may read besides the path point. */
+typedef struct fz_quantity_env {
+  const fz_model *model; /**< the model the point belongs to */
+  double pivot[2];       /**< its ideal pivot, mm */
+  int dynamic;           /**< the point comes from the dynamic solver */
+} fz_quantity_env;
+
 /** Computes a quantity's columns at a point of the path into @p out
- * (ncolumns values; NaN where the point lacks what it needs). @p pivot is
- * the hinge's ideal pivot, mm. */
-typedef void (*fz_quantity_fill)(const fz_path_point *pt, const double pivot[2],
-                                 double *out);
+ * (ncolumns values; NaN where the point lacks what it needs; a label
+ * column holds the index of a spline, whose label the writers print). */
+typedef void (*fz_quantity_fill)(const fz_path_point *pt,
+                                 const fz_quantity_env *env, double *out);
 
 /** One row of the table. */
 typedef struct fz_quantity_info {
@@ -67,10 +76,13 @@ typedef struct fz_quantity_info {
   unsigned solvers; /**< solver kinds that have it: bits 1 << fz_solver_kind */
   const char *why_not; /**< why the other kinds do not, and what to do */
   int is_default;      /**< asked for when output.quantities is not given */
-  int ncolumns;        /**< CSV columns */
+  int ncolumns;        /**< CSV columns (0: a file of its own) */
   const char *columns[FZ_QUANTITY_MAX_COLUMNS]; /**< names, unit suffixed */
   const char *figures; /**< figure stems that draw it, space-separated */
-  fz_quantity_fill fill;
+  fz_quantity_fill fill; /**< NULL for a file of its own */
+  unsigned labels; /**< bit k: column k names a spline (its label) */
+  const char *file; /**< the file of its own: "-shape.csv" after the case
+                         name, or NULL */
 } fz_quantity_info;
 
 /** Number of rows of the table. */

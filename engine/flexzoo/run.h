@@ -31,6 +31,22 @@ typedef struct fz_sample {
  */
 typedef int (*fz_row_fn)(const fz_sample *row, void *ctx);
 
+/** One point of the deformed hinge (CASE-shape.csv): a beam's section, or
+ * an end of a body's outline (beam < 0: -1 body 1, -2 body 2; then only
+ * x, y count). */
+typedef struct fz_shape_row {
+  double theta_deg;
+  int beam; /**< spline index, or -1 / -2 for the bodies */
+  double s0, x, y, thickness, stress_top, stress_bottom; /**< mm, MPa */
+  double top[2], bottom[2]; /**< the surfaces, mm */
+} fz_shape_row;
+
+/** Called with each shape row; non-zero stops the run. */
+typedef int (*fz_shape_fn)(const fz_shape_row *row, void *ctx);
+
+/** Most warnings kept for one case. */
+#define FZ_MAX_WARNINGS 8
+
 /** The fixed costs of the program that runs the cases, for the record in
  * CASE.json; zero when the program does not say. */
 typedef struct fz_process_times {
@@ -66,6 +82,22 @@ typedef struct fz_run_result {
    * counts them): a run's memory does not grow with its rows. */
   fz_row_fn row_fn;
   void *row_ctx;
+  /** The model's splines, for label columns (stress_beam): their labels,
+   * with anything but letters, digits and ._- replaced by '_'. */
+  int nsplines;
+  char spline_label[16][16];
+  /** Set like row_fn: the deformed hinge at output.shape_every. */
+  fz_shape_fn shape_fn;
+  void *shape_ctx;
+  /** With material.yield_strength: the first rotation where the stress
+   * reaches yield / safety factor, located on the path (NaN: not reached,
+   * or a dynamic run), and the largest stress over allowable (any step). */
+  double allowable_deg;
+  double stress_ratio_max;
+  /** Validity warnings, once each (DESIGN.md §6.3). */
+  int nwarnings;
+  char warnings[FZ_MAX_WARNINGS][256];
+  char warning_kind[FZ_MAX_WARNINGS][16]; /**< "strain", "yield", ... */
 } fz_run_result;
 
 /**
@@ -125,6 +157,12 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res);
 int fz_json_row(FILE *f, const fz_case *c, const fz_run_result *res,
                 const fz_sample *row, size_t index);
 int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res);
+
+/** CASE-shape.csv: its header, and a row (DESIGN.md §6.2, with the surface
+ * points at the end of each row). */
+int fz_shape_begin(FILE *f);
+int fz_shape_row_write(FILE *f, const fz_run_result *res,
+                       const fz_shape_row *row);
 
 #ifdef __cplusplus
 }

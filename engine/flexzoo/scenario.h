@@ -43,6 +43,11 @@ typedef struct fz_output {
       quantities; /**< enum fz_quantity mask (flexzoo/quantity.h), non-empty */
   unsigned formats; /**< enum fz_format mask, non-empty */
   int plots;        /**< 0/1 */
+  int stop_at_yield; /**< 0/1: the path ends where the stress reaches the
+                          allowable one (material.yield_strength) */
+  int shape_points;  /**< points per beam in CASE-shape.csv, >= 2 (41) */
+  double shape_every_deg; /**< deg between its shapes, a multiple of
+                               every (15) */
 } fz_output;
 
 /** A hinge parameter set in the scenario (validated against the plugin later).

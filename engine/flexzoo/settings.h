@@ -19,6 +19,10 @@ typedef struct fz_material {
   double nu; /**< Poisson's ratio, -, in (-1, 0.5) (recorded; the beam model
                 does not use it) */
   double density; /**< t/mm^3, > 0 (dynamic mode only) */
+  double yield_strength; /**< MPa, > 0; 0: not given (no allowable
+                              rotation, no yield warning) */
+  double safety_factor;  /**< >= 1 (default 1): the allowable stress is
+                              yield_strength / safety_factor */
 } fz_material;
 
 /** Knot placement. */

@@ -75,6 +75,29 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
                   fz_path_fn fn, void *ctx, fz_solver_stats *stats,
                   fz_error *err);
 
+/** A function of the state whose first zero along the path the solver
+ * locates (g < 0 before it): the stress reaching the allowable one. */
+typedef double (*fz_path_event_fn)(const fz_model *m, const double *x,
+                                   void *ctx);
+
+/** An event watched along the output part of the path. */
+typedef struct fz_path_event {
+  fz_path_event_fn g; /**< NULL: none */
+  void *ctx;
+  int stop;     /**< 1: the path ends at the event (its point is the last
+                     handed to the callback) */
+  int found;    /**< out: 1 when g reached 0 */
+  double theta; /**< out: where, rad (located to 1e-12 by Newton solves at
+                     trial angles between accepted steps, not interpolated) */
+  double gmax;  /**< out: the largest g at any accepted step */
+} fz_path_event;
+
+/** fz_static_run watching an event (@p ev may be NULL). */
+int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
+                         const fz_drive *drive, double every_deg, int order,
+                         fz_path_fn fn, void *ctx, fz_path_event *ev,
+                         fz_solver_stats *stats, fz_error *err);
+
 /**
  * Dynamic run: the drive profile over drive->duration (ramp: the paper's
  * linear ramp, started from rest, so the drive velocity jumps at t = 0;

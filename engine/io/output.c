@@ -20,12 +20,14 @@
 typedef struct columns {
   size_t n;
   const char *name[FZ_SAMPLE_MAX + 2];
-  int slot[FZ_SAMPLE_MAX + 2]; /* into fz_sample.v; -1 theta, -2 time */
+  int slot[FZ_SAMPLE_MAX + 2];   /* into fz_sample.v; -1 theta, -2 time */
+  char label[FZ_SAMPLE_MAX + 2]; /* the value is a spline's index */
 } columns;
 
 static void columns_of(const fz_case *c, const fz_run_result *res,
                        columns *cols) {
   cols->n = 0;
+  memset(cols->label, 0, sizeof cols->label);
   cols->name[cols->n] = "theta_deg";
   cols->slot[cols->n++] = -1;
   for (size_t i = 0; i < fz_quantity_count(); ++i) {
@@ -34,6 +36,7 @@ static void columns_of(const fz_case *c, const fz_run_result *res,
       continue;
     for (int k = 0; k < q->ncolumns; ++k) {
       cols->name[cols->n] = q->columns[k];
+      cols->label[cols->n] = (q->labels >> k) & 1u;
       cols->slot[cols->n++] = (int)(fz_quantity_slot(q) + (size_t)k);
     }
   }
@@ -45,6 +48,13 @@ static void columns_of(const fz_case *c, const fz_run_result *res,
 
 static double value(const fz_sample *s, int slot) {
   return slot == -1 ? s->theta_deg : slot == -2 ? s->time : s->v[slot];
+}
+
+/* The label a label column's value stands for, NULL if none. */
+static const char *label_of(const fz_run_result *res, double v) {
+  return v >= 0.0 && v < res->nsplines && v == (int)v
+             ? res->spline_label[(int)v]
+             : NULL;
 }
 
 int fz_csv_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
@@ -70,7 +80,16 @@ int fz_csv_row(FILE *f, const fz_case *c, const fz_run_result *res,
       return FZ_WRITE_NOT_COMPUTED; /* never write a number not computed */
     if (p != row)
       *p++ = ',';
-    p += fz_format_g15(v, p);
+    if (cols.label[k]) {
+      const char *l = label_of(res, v);
+      const size_t n = l ? strlen(l) : 0;
+      if (!l)
+        return FZ_WRITE_NOT_COMPUTED;
+      memcpy(p, l, n);
+      p += n;
+    } else {
+      p += fz_format_g15(v, p);
+    }
   }
   *p++ = '\n';
   if (fwrite(row, 1, (size_t)(p - row), f) != (size_t)(p - row))
@@ -108,7 +127,8 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
   fprintf(
       f,
       "  \"settings\": {\"material\": {\"E_MPa\": %.15g, \"nu\": %.15g, "
-      "\"density_t_per_mm3\": %.15g}, \"depth_mm\": %.15g,\n"
+      "\"density_t_per_mm3\": %.15g, \"yield_strength_MPa\": %.15g, "
+      "\"safety_factor\": %.15g}, \"depth_mm\": %.15g,\n"
       "    \"discretization\": {\"control_points\": %d, \"degree\": %d, "
       "\"quadrature\": %d, \"knots\": \"%s\", \"membrane_quadrature\": %d},\n"
       "    \"drive\": {\"from_deg\": %.15g, \"to_deg\": %.15g, "
@@ -119,7 +139,8 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
       "    \"body2\": {\"width_mm\": %.15g, \"height_mm\": %.15g, "
       "\"mass_t\": %.15g, \"inertia_t_mm2\": %.15g},\n"
       "    \"output\": {\"every_deg\": %.15g}},\n",
-      c->material.E, c->material.nu, c->material.density, c->depth,
+      c->material.E, c->material.nu, c->material.density,
+      c->material.yield_strength, c->material.safety_factor, c->depth,
       c->disc.control_points, c->disc.degree, c->disc.quadrature,
       c->disc.knots == FZ_KNOTS_GRADED ? "graded" : "uniform",
       c->disc.membrane_quadrature, c->drive.from_deg, c->drive.to_deg,
@@ -161,8 +182,13 @@ int fz_json_row(FILE *f, const fz_case *c, const fz_run_result *res,
   columns_of(c, res, &cols);
   fputs(index ? ",\n    [" : "\n    [", f);
   for (size_t k = 0; k < cols.n; ++k) {
+    const double v = value(s, cols.slot[k]);
+    const char *l = cols.label[k] ? label_of(res, v) : NULL;
     fputs(k ? ", " : "", f);
-    fz_json_number(f, value(s, cols.slot[k]));
+    if (l)
+      fz_json_string(f, l);
+    else
+      fz_json_number(f, v);
   }
   fputc(']', f);
   return ferror(f) ? FZ_WRITE_IO : 0;
@@ -171,6 +197,20 @@ int fz_json_row(FILE *f, const fz_case *c, const fz_run_result *res,
 int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
   if (c->output.formats & FZ_FMT_JSON)
     fputs(res->nsamples ? "\n  ],\n" : "],\n", f);
+  if (c->material.yield_strength > 0.0) {
+    /* null when not reached (or a dynamic run), with the largest ratio. */
+    fputs("  \"allowable_rotation_deg\": ", f);
+    fz_json_number(f, res->allowable_deg);
+    fputs(", \"stress_ratio_max\": ", f);
+    fz_json_number(f, res->stress_ratio_max);
+    fputs(",\n", f);
+  }
+  fputs("  \"warnings\": [", f);
+  for (int i = 0; i < res->nwarnings; ++i) {
+    fputs(i ? ",\n    " : "\n    ", f);
+    fz_json_string(f, res->warnings[i]);
+  }
+  fputs(res->nwarnings ? "\n  ],\n" : "],\n", f);
   fprintf(f,
           "  \"solver\": {\"steps\": %ld, \"rejected_steps\": %ld, "
           "\"newton_iterations\": %ld, \"factorizations\": %ld, "
@@ -201,7 +241,8 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
     fputs(", \"solve_path_derivatives\": ", f);
     fz_json_number(f, st->time_derivs);
     fputs(", \"solve_other\": ", f);
-    fz_json_number(f, res->wall_solve > staged ? res->wall_solve - staged : 0.0);
+    fz_json_number(f,
+                   res->wall_solve > staged ? res->wall_solve - staged : 0.0);
     fputs("}", f);
     if (pr->start_wall > 0.0) {
       struct timespec ts;
@@ -216,8 +257,8 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
       fz_json_number(f, now - pr->start_wall);
       fputs(", \"cpu_s_at_this_file\": ", f);
       fz_json_number(f, clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0
-                      ? (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec
-                      : NAN);
+                            ? (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec
+                            : NAN);
       fputs("}", f);
     }
   }
@@ -242,4 +283,51 @@ int fz_write_json(FILE *f, const fz_case *c, const fz_run_result *res) {
   for (size_t i = 0; rc == 0 && i < res->nsamples; ++i)
     rc = fz_json_row(f, c, res, &res->samples[i], i);
   return rc ? rc : fz_json_end(f, c, res);
+}
+
+int fz_shape_begin(FILE *f) {
+  fputs("theta_deg,beam,s0_mm,x_mm,y_mm,thickness_mm,stress_top_MPa,"
+        "stress_bottom_MPa,xtop_mm,ytop_mm,xbottom_mm,ybottom_mm\n",
+        f);
+  return ferror(f) ? FZ_WRITE_IO : 0;
+}
+
+int fz_shape_row_write(FILE *f, const fz_run_result *res,
+                       const fz_shape_row *row) {
+  /* A body's outline has no section: its fields stay empty. */
+  const double v[11] = {row->theta_deg,
+                        row->s0,
+                        row->x,
+                        row->y,
+                        row->thickness,
+                        row->stress_top,
+                        row->stress_bottom,
+                        row->top[0],
+                        row->top[1],
+                        row->bottom[0],
+                        row->bottom[1]};
+  char line[16 * 32], *p = line;
+  const char *name = row->beam == -1   ? "body1"
+                     : row->beam == -2 ? "body2"
+                                       : label_of(res, row->beam);
+  if (!name)
+    return FZ_WRITE_NOT_COMPUTED;
+  for (int k = 0; k < 11; ++k) {
+    if (k)
+      *p++ = ',';
+    if (k == 1) {
+      const size_t n = strlen(name);
+      memcpy(p, name, n);
+      p += n;
+      *p++ = ',';
+    }
+    if (isfinite(v[k]))
+      p += fz_format_g15(v[k], p);
+    else if (row->beam >= 0)
+      return FZ_WRITE_NOT_COMPUTED;
+  }
+  *p++ = '\n';
+  return fwrite(line, 1, (size_t)(p - line), f) == (size_t)(p - line)
+             ? 0
+             : FZ_WRITE_IO;
 }

@@ -41,6 +41,10 @@ typedef struct figure {
   const char *name;  /* drawn for a case with a quantity that lists it */
   const char *about; /* the header comment, "# " lines */
   int width, height; /* pixels of the PNG (SVG: the same in points) */
+  /* One panel per case that has quantity @c panels (0: one picture for all
+   * cases): width and height are then a panel's, and the script draws the
+   * multiplot once per terminal (gnuplot cannot replot a multiplot). */
+  unsigned panels;
   void (*body)(FILE *f, const struct figure *fig, const plotted *p, size_t n);
 } figure;
 
@@ -377,6 +381,113 @@ static void fig8_stiffness(FILE *f, const figure *fig, const plotted *p,
   versus_theta(f, p, n, FZ_Q_STIFFNESS);
 }
 
+/* Join consecutive rows of one beam at one angle of CASE-shape.csv with
+ * segments: (px, py) is the previous row's point, and a row of another
+ * beam or angle starts a new line. A segment's colour is the mean of its
+ * ends' values of @p cexpr (a stress column), or a fixed colour. */
+static void shape_segments(FILE *f, const char *name, const char *xcol,
+                           const char *ycol, const char *filter,
+                           const char *cexpr, const char *style,
+                           const char *title) {
+  fprintf(f,
+          "\"../%s-shape.csv\" using (column(0) == 0 ? (pb = \"\") : 0, \\\n"
+          "      x0 = px, y0 = py, c0 = pc, "
+          "ok = (strcol(\"beam\") eq pb && column(\"theta_deg\") == pth), "
+          "\\\n"
+          "      px = column(\"%s\"), py = column(\"%s\"), pc = %s, \\\n"
+          "      pb = strcol(\"beam\"), pth = column(\"theta_deg\"), "
+          "ok && %s ? x0 : NaN):(y0):(px - x0):(py - y0)%s%s \\\n"
+          "    with vectors nohead %s %s",
+          name, xcol, ycol, cexpr ? cexpr : "0", filter,
+          cexpr ? ":(0.5*(c0 + pc))" : "", "", style, title);
+}
+
+static void fig_shape(FILE *f, const figure *fig, const plotted *p, size_t n) {
+  size_t panels = 0;
+  (void)fig;
+  for (size_t i = 0; i < n; ++i)
+    panels += has(&p[i], FZ_Q_SHAPE) != 0;
+  fputs("# Each panel: one case's CASE-shape.csv, the hinge drawn at every "
+        "shape angle\n"
+        "# as its outline, the surfaces (centre line +- t/2) coloured by "
+        "their stress\n"
+        "# (red tension, blue compression, one symmetric scale per panel), "
+        "the centre\n"
+        "# line thin, the bodies' edges as the model places them, and the "
+        "fixed centrode\n"
+        "# c1 where the case computed it. Equal scales.\n"
+        "set palette defined (0 \"#2166ac\", 0.5 \"#b8b8b8\", 1 \"#b2182b\")\n"
+        "set cblabel \"surface stress σ (MPa)\"\n"
+        "set size ratio -1\n"
+        "set key outside bottom center horizontal\n"
+        "set offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n",
+        f);
+  fprintf(f, "set multiplot layout %zu,%zu\n", (panels + 1) / 2,
+          panels < 2 ? panels : 2);
+  for (size_t i = 0; i < n; ++i) {
+    const char *name = p[i].c->name;
+    const fz_case *c = p[i].c;
+    int first = 1;
+    if (!has(&p[i], FZ_Q_SHAPE))
+      continue;
+    fprintf(f,
+            "\n# %s\n"
+            "smax = 0.0\n"
+            "stats \"../%s-shape.csv\" using \"stress_top_MPa\" nooutput\n"
+            "smax = abs(STATS_min) > smax ? abs(STATS_min) : smax\n"
+            "smax = abs(STATS_max) > smax ? abs(STATS_max) : smax\n"
+            "stats \"../%s-shape.csv\" using \"stress_bottom_MPa\" nooutput\n"
+            "smax = abs(STATS_min) > smax ? abs(STATS_min) : smax\n"
+            "smax = abs(STATS_max) > smax ? abs(STATS_max) : smax\n"
+            "smax = smax > 0 ? smax : 1\n"
+            "set cbrange [-smax:smax]\n",
+            name, name, name);
+    fprintf(f, "set title \"%s: θ = %g° to %g°, every %g°", name,
+            c->drive.from_deg, c->drive.to_deg, c->output.shape_every_deg);
+    if (c->material.yield_strength > 0.0)
+      fprintf(f, "; allowable σ = %g MPa",
+              c->material.yield_strength / c->material.safety_factor);
+    fputs("\" noenhanced\n"
+          "set xlabel \"x (mm)\"\n"
+          "set ylabel \"y (mm)\"\n"
+          "pb = \"\"; pth = NaN; px = NaN; py = NaN; pc = NaN\n",
+          f);
+    next_element(f, &first);
+    shape_segments(f, name, "x_mm", "y_mm", "1", NULL,
+                   "lc rgb \"gray55\" lw 0.8", "title \"centre line\"");
+    next_element(f, &first);
+    shape_segments(f, name, "xtop_mm", "ytop_mm", "1",
+                   "column(\"stress_top_MPa\")", "lw 2 lc palette", "notitle");
+    next_element(f, &first);
+    shape_segments(f, name, "xbottom_mm", "ybottom_mm", "1",
+                   "column(\"stress_bottom_MPa\")", "lw 2 lc palette",
+                   "notitle");
+    next_element(f, &first);
+    shape_segments(f, name, "x_mm", "y_mm", "strcol(\"beam\") eq \"body1\"",
+                   NULL, "lc rgb \"black\" lw 2.5", "title \"body 1 (fixed)\"");
+    next_element(f, &first);
+    shape_segments(f, name, "x_mm", "y_mm", "strcol(\"beam\") eq \"body2\"",
+                   NULL, "lc rgb \"gray40\" lw 1.5",
+                   "title \"body 2 at each angle\"");
+    next_element(f, &first);
+    fprintf(f,
+            "\"../%s-shape.csv\" using (strcol(\"beam\") eq \"body2\" && "
+            "column(\"s0_mm\") == 1 ? column(\"x_mm\") : NaN):\"y_mm\": \\\n"
+            "    (sprintf(\"%%g°\", column(\"theta_deg\"))) with labels left "
+            "offset 0.6,0 font \",9\" textcolor rgb \"gray30\" notitle",
+            name);
+    if (has(&p[i], FZ_Q_FIXED_CENTRODE)) {
+      next_element(f, &first);
+      fprintf(f,
+              "\"../%s.csv\" using \"c1x_mm\":\"c1y_mm\" with lines "
+              "lc rgb \"#009e73\" lw 1.5 title \"fixed centrode c_1\"",
+              name);
+    }
+    fputc('\n', f);
+  }
+  fputs("unset multiplot\n", f);
+}
+
 static const figure figures[] = {
     {"fig3-centrodes",
      "# Paper Fig. 3 (above): fixed centrodes c1 (solid) and moving "
@@ -385,22 +496,22 @@ static const figure figures[] = {
      "# x = 50 and x = 150 mm; the moving centrode is drawn with body 2 in "
      "its\n"
      "# initial position.\n",
-     900, 560, fig3_overall},
+     900, 560, 0, fig3_overall},
     {"fig3-centrodes-detail",
      "# Paper Fig. 3 (below): fixed centrodes c1 (solid) and moving "
      "centrodes c2\n"
      "# (dashed) of every case, zoomed on the centrodes, equal scales.\n",
-     750, 800, fig3_detail},
+     750, 800, 0, fig3_detail},
     {"fig4-icr-distance",
      "# Paper Fig. 4: distance Δ = |c1 − (100, 0)| of the instantaneous "
      "centre of\n"
      "# rotation from the ideal pivot, versus the rotation θ.\n",
-     900, 600, fig4_icr},
+     900, 600, 0, fig4_icr},
     {"fig5-inflection-diameter",
      "# Paper Fig. 5: diameter δ of the inflection circle versus the "
      "rotation θ\n"
      "# (exact path derivatives, hence no start-up spikes).\n",
-     900, 600, fig5_delta},
+     900, 600, 0, fig5_delta},
     {"fig6-inflection-circles",
      "# Paper Fig. 6: the inflection circle of every case at the first row "
      "(θ = 0\n"
@@ -408,17 +519,25 @@ static const figure figures[] = {
      "diameter δ;\n"
      "# it passes through the instantaneous centre c1 (dot). Equal "
      "scales.\n",
-     900, 650, fig6_circles},
+     900, 650, 0, fig6_circles},
     {"fig7-torque-normalised",
      "# Paper Fig. 7: reaction torque T of the drive of every case, divided "
      "by its\n"
      "# value at the last row, versus the rotation θ.\n",
-     900, 600, fig7_torque},
+     900, 600, 0, fig7_torque},
     {"fig8-stiffness",
      "# Paper Fig. 8: equivalent stiffness k = dT/dθ versus the rotation θ "
      "(exact\n"
      "# path derivative of the torque, not finite differences).\n",
-     900, 600, fig8_stiffness},
+     900, 600, 0, fig8_stiffness},
+    {"fig-shape",
+     "# The deformed hinge of every case that asked for the quantity shape: "
+     "its outline\n"
+     "# (centre line and surfaces at +- t/2) at every output.shape_every "
+     "degrees,\n"
+     "# coloured by the surface stress, with both bodies' edges and the "
+     "fixed centrode.\n",
+     640, 560, FZ_Q_SHAPE, fig_shape},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 
@@ -432,9 +551,31 @@ const char *fz_plot_figure_name(size_t i) {
 
 /* ---------------------------------------------------------- the scripts --- */
 
+/* Switch to the PNG terminal and file of figure @p name. */
+static void png_terminal(FILE *f, int width, int height, const char *name) {
+  fprintf(f,
+          "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
+          "  set terminal pngcairo size %d,%d enhanced font \"Sans,12\" "
+          "background rgb \"white\"\n"
+          "} else {\n"
+          "  set terminal png size %d,%d enhanced font \"Sans,12\" "
+          "background rgb \"white\"\n"
+          "}\n"
+          "set output plotdir.\"%s.png\"\n",
+          width, height, width, height, name);
+}
+
 static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
                          const char *outdir, const plotted *p, size_t n) {
   size_t col = 27; /* length of "# Data, one curve per case:" */
+  int width = fig->width, height = fig->height;
+  if (fig->panels) {
+    size_t k = 0;
+    for (size_t i = 0; i < n; ++i)
+      k += has(&p[i], fig->panels) != 0;
+    width *= k < 2 ? 1 : 2;
+    height *= (int)((k + 1) / 2);
+  }
   fprintf(f, "# %s.gp\n#\n", fig->name);
   fputs(fig->about, f);
   fputs("# (Valentini & Pennestri, Mech. Mach. Theory 110, 2017.)\n#\n"
@@ -470,7 +611,7 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
           "# directory and moves them here; unset, they go beside this file).\n"
           "if (!exists(\"plotdir\")) plotdir = \"\"\n"
           "set output plotdir.\"%s.svg\"\n\n",
-          fig->width, fig->height, fig->name);
+          width, height, fig->name);
   fputs("# Style: one line type (colour) per case, in scenario order; edit "
         "to restyle.\n"
         "set linetype 1 lc rgb \"#0072b2\" lw 2\n"
@@ -489,22 +630,25 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
         "set grid\n"
         "set key outside right top\n\n",
         f);
+  if (fig->panels) {
+    /* gnuplot's replot draws only a multiplot's last panel: draw it all
+     * once per terminal. */
+    fputs("do for [pass = 1:2] {\n"
+          "if (pass == 2) {\n",
+          f);
+    png_terminal(f, width, height, fig->name);
+    fputs("}\n", f);
+    fig->body(f, fig, p, n);
+    fputs("}\nunset output\n", f);
+    return;
+  }
   fig->body(f, fig, p, n);
-  fprintf(f,
-          "\n# The same picture as PNG: pngcairo where this gnuplot has it "
-          "(Debian's\n"
-          "# gnuplot-nox does), else the libgd png terminal.\n"
-          "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          "  set terminal pngcairo size %d,%d enhanced font \"Sans,12\" "
-          "background rgb \"white\"\n"
-          "} else {\n"
-          "  set terminal png size %d,%d enhanced font \"Sans,12\" "
-          "background rgb \"white\"\n"
-          "}\n"
-          "set output plotdir.\"%s.png\"\n"
-          "replot\n"
-          "unset output\n",
-          fig->width, fig->height, fig->width, fig->height, fig->name);
+  fputs("\n# The same picture as PNG: pngcairo where this gnuplot has it "
+        "(Debian's\n"
+        "# gnuplot-nox does), else the libgd png terminal.\n",
+        f);
+  png_terminal(f, width, height, fig->name);
+  fputs("replot\nunset output\n", f);
 }
 
 /* OUTDIR/plots/NAME.EXT as a name inside the output directory. */

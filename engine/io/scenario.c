@@ -594,8 +594,13 @@ static const keydef material_keys[] = {
     {"E", K_REAL, OFF(material.E), R_POS, 0, 0, NULL, NULL},
     {"nu", K_REAL, OFF(material.nu), R_OPEN, -1, 0.5, NULL, NULL},
     {"density", K_REAL, OFF(material.density), R_POS, 0, 0, NULL, NULL},
+    {"yield_strength", K_REAL, OFF(material.yield_strength), R_POS, 0, 0, NULL,
+     NULL},
+    {"safety_factor", K_REAL, OFF(material.safety_factor), R_CLOSED, 1, 1e6,
+     NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const material_names[] = {"E", "nu", "density", NULL};
+static const char *const material_names[] = {
+    "E", "nu", "density", "yield_strength", "safety_factor", NULL};
 
 static const keydef section_keys[] = {
     {"depth", K_REAL, OFF(depth), R_POS, 0, 0, NULL, NULL},
@@ -655,9 +660,16 @@ static const keydef output_keys[] = {
     {"formats", K_LIST, OFF(output.formats), R_NONE, 0, 0, "format",
      format_words},
     {"plots", K_BOOL, OFF(output.plots), R_NONE, 0, 0, NULL, NULL},
+    {"stop_at_yield", K_BOOL, OFF(output.stop_at_yield), R_NONE, 0, 0, NULL,
+     NULL},
+    {"shape_points", K_INT, OFF(output.shape_points), R_CLOSED, 2, 10000, NULL,
+     NULL},
+    {"shape_every", K_REAL, OFF(output.shape_every_deg), R_POS, 0, 0, NULL,
+     NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const output_names[] = {"every", "quantities", "formats",
-                                           "plots", NULL};
+static const char *const output_names[] = {
+    "every",         "quantities",   "formats",     "plots",
+    "stop_at_yield", "shape_points", "shape_every", NULL};
 
 enum {
   S_MATERIAL,
@@ -669,9 +681,10 @@ enum {
   S_BODY2,
   NSECT
 };
-enum { NKEYMAX = 6 };
+enum { NKEYMAX = 8 };
 enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1, K_DURATION = 2 };
 enum { K_KIND = 0, K_MAX_STEP = 3, K_TIME_STEP = 4, K_EVERY = 0 };
+enum { K_STOP_AT_YIELD = 4, K_SHAPE_EVERY = 6 };
 
 static const sectdef sections[NSECT] = {
     {"material", material_keys, material_names},
@@ -1010,16 +1023,15 @@ static fz_mark first_set(fz_mark a, fz_mark b, fz_mark fallback) {
 }
 
 /* Where a key was set: in the case, else in defaults, else the case. */
-static fz_mark key_mark(const ctx *c, fz_mark (*marks)[NKEYMAX], int si,
-                        int ki, const fz_case *cs) {
+static fz_mark key_mark(const ctx *c, fz_mark (*marks)[NKEYMAX], int si, int ki,
+                        const fz_case *cs) {
   return first_set(marks[si][ki], c->dmarks[si][ki], cs->mark);
 }
 
 /* Nothing accepted runs unbounded: the rows a case writes, the steps of
  * the path and the time steps of a dynamic run are bounded, and the
  * message says what was asked and what would do. */
-static int check_limits(ctx *c, const fz_case *cs,
-                        fz_mark (*marks)[NKEYMAX]) {
+static int check_limits(ctx *c, const fz_case *cs, fz_mark (*marks)[NKEYMAX]) {
   const double span = fabs(cs->drive.to_deg - cs->drive.from_deg);
   const double rows = floor(span / cs->output.every_deg) + 2.0;
   if (!(rows <= FZ_MAX_ROWS))
@@ -1038,8 +1050,8 @@ static int check_limits(ctx *c, const fz_case *cs,
                   "case '%s': solver.max_step = %g deg needs at least "
                   "%.3g steps for the %g deg of the path; the limit is %d "
                   "(max_step >= %.3g deg)",
-                  cs->name, cs->solver.max_step_deg, steps, path,
-                  FZ_MAX_STEPS, path / FZ_MAX_STEPS);
+                  cs->name, cs->solver.max_step_deg, steps, path, FZ_MAX_STEPS,
+                  path / FZ_MAX_STEPS);
   } else if (cs->solver.time_step > 0.0) {
     const double steps = cs->drive.duration / cs->solver.time_step;
     if (!(steps <= FZ_MAX_STEPS))
@@ -1108,6 +1120,20 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
         "case '%s': drive.from and drive.to are both %g deg (the "
         "drive must move)",
         cs->name, cs->drive.from_deg);
+  if (cs->output.quantities & FZ_Q_SHAPE) {
+    const double k = cs->output.shape_every_deg / cs->output.every_deg;
+    if (!(fabs(k - nearbyint(k)) <= 1e-9 * k && k >= 1.0 - 1e-9))
+      return fail(c, key_mark(c, marks, S_OUTPUT, K_SHAPE_EVERY, cs),
+                  "case '%s': output.shape_every = %g deg must be a multiple "
+                  "of output.every = %g deg (the shapes are drawn at output "
+                  "rows)",
+                  cs->name, cs->output.shape_every_deg, cs->output.every_deg);
+  }
+  if (cs->output.stop_at_yield && !(cs->material.yield_strength > 0.0))
+    return fail(c, key_mark(c, marks, S_OUTPUT, K_STOP_AT_YIELD, cs),
+                "case '%s': output.stop_at_yield needs "
+                "material.yield_strength (MPa)",
+                cs->name);
   return check_limits(c, cs, marks);
 }
 
@@ -1251,6 +1277,9 @@ void fz_case_defaults(fz_case *c) {
   c->output.quantities = fz_quantities_default();
   c->output.formats = FZ_FMT_CSV;
   c->output.plots = 1;
+  c->output.shape_points = 41;
+  c->output.shape_every_deg = 15.0;
+  c->material.safety_factor = 1.0;
 }
 
 void fz_scenario_free(fz_scenario *s) {

@@ -67,6 +67,36 @@ double fz_beam_u_of_fraction(const fz_beam *bm, double at) {
   return 0.5 * (lo + hi);
 }
 
+void fz_beam_strain_at(const fz_beam *bm, const double *P, double u, int left,
+                       fz_beam_strain *out) {
+  double d[3 * (FZ_BSPLINE_MAX_DEGREE + 1)];
+  const int p = bm->p, first = fz_beam_basis(bm, u, left, 2, d);
+  double x = 0, y = 0, dx = 0, dy = 0, ex = 0, ey = 0, sig = 0, dsig = 0;
+  for (int j = 0; j <= p; ++j) {
+    const double px = P[2 * (first + j)], py = P[2 * (first + j) + 1];
+    const double xi = bm->xi[first + j];
+    x += d[j] * px;
+    y += d[j] * py;
+    dx += d[p + 1 + j] * px;
+    dy += d[p + 1 + j] * py;
+    ex += d[2 * (p + 1) + j] * px;
+    ey += d[2 * (p + 1) + j] * py;
+    sig += d[j] * xi;
+    dsig += d[p + 1 + j] * xi;
+  }
+  {
+    const double J0 = bm->L * dsig, a2 = dx * dx + dy * dy, a = sqrt(a2);
+    out->s0 = bm->L * sig;
+    out->eps = a / J0 - 1.0;
+    out->kappa = (dx * ey - dy * ex) / (a2 * J0);
+    out->t = fz_beam_thickness(bm, out->s0);
+    out->x[0] = x;
+    out->x[1] = y;
+    out->n[0] = -dy / a; /* the tangent turned by +90 deg */
+    out->n[1] = dx / a;
+  }
+}
+
 void fz_beam_reference(const fz_beam *bm, double *P) {
   for (int i = 0; i < bm->n; ++i) {
     P[2 * i] = bm->a[0] + bm->xi[i] * (bm->b[0] - bm->a[0]);

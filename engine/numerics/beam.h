@@ -54,6 +54,22 @@ double fz_beam_thickness(const fz_beam *bm, double s0);
 /** Parameter u of a reference arc-length fraction in [0, 1]. */
 double fz_beam_u_of_fraction(const fz_beam *bm, double at);
 
+/** The beam's state at a parameter: DESIGN.md §1's strain measures. */
+typedef struct fz_beam_strain {
+  double s0;    /* reference arc length, mm */
+  double eps;   /* axial strain |p'| / |p0'| - 1 */
+  double kappa; /* curvature per reference length, 1/mm */
+  double t;     /* thickness there, mm */
+  double x[2];  /* centre-line point, mm */
+  double n[2];  /* unit normal, the tangent turned by +90 deg (the "top") */
+} fz_beam_strain;
+
+/** The strains of the beam with control points P at parameter u (@p left:
+ * the left-sided value at a break). The fibre at distance y along n has
+ * strain eps - kappa y. */
+void fz_beam_strain_at(const fz_beam *bm, const double *P, double u, int left,
+                       fz_beam_strain *out);
+
 /** Reference control points, 2n values (x0, y0, x1, ...). */
 void fz_beam_reference(const fz_beam *bm, double *P);
 

@@ -107,7 +107,10 @@ typedef struct walk {
   double *hist; /* the last PRED_POINTS converged points, oldest first */
   double hist_theta[PRED_POINTS];
   int nhist;
-  int restart; /* a step from the polynomial predictor was rejected */
+  int restart;       /* a step from the polynomial predictor was rejected */
+  fz_path_event *ev; /* the event watched, or NULL */
+  int watching;      /* on the output part of the path */
+  double g_prev;     /* the event function at the last accepted point */
 } walk;
 
 /* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
@@ -398,6 +401,90 @@ static void fill_point(walk *w, double theta, int order, int iters, double res,
   pt->residual = res;
 }
 
+/* The event function's zero between the accepted points (theta0, g0: the
+ * state in xsave) and (theta1, g1: the state in x), by the Illinois
+ * variant of regula falsi with a Newton solve at every trial angle (its
+ * predictor the straight line between the two states). The walk's own
+ * state (x at theta1, its history) is kept; the LU is not (factor_dist
+ * says so). On return x holds the state at the zero when @p keep, else
+ * the state at theta1 again; *at is the zero. Returns 0, or -1 when a
+ * trial's Newton fails (then the zero is the last bracket's middle, to
+ * the precision reached). */
+#define EVENT_TOL 1e-12
+#define EVENT_MAXIT 60
+static int locate_event(walk *w, double theta0, double g0, double theta1,
+                        double g1, int keep, double *at) {
+  const size_t N = w->N;
+  double a = theta0, ga = g0, b = theta1, gb = g1, c = b;
+  int side = 0, rc = 0;
+  /* x1 kept in tan_prev's block? No: Fm and Fp are free scratch here. */
+  double *x1 = w->Fp, *x0 = w->Fm;
+  memcpy(x1, w->x, N * sizeof *x1);
+  memcpy(x0, w->xsave, N * sizeof *x0);
+  for (int it = 0; it < EVENT_MAXIT; ++it) {
+    int iters;
+    double gc;
+    c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > fmin(a, b) && c < fmax(a, b)))
+      c = 0.5 * (a + b);
+    for (size_t i = 0; i < N; ++i) {
+      const double f = (c - theta0) / (theta1 - theta0);
+      w->x[i] = x0[i] + f * (x1[i] - x0[i]);
+    }
+    if (newton(w, c, &iters) != NEWTON_OK) {
+      rc = -1;
+      c = 0.5 * (a + b);
+      break;
+    }
+    gc = w->ev->g(w->m, w->x, w->ev->ctx);
+    if (fabs(b - a) <= EVENT_TOL * fmax(1.0, fabs(c)) || gc == 0.0)
+      break;
+    if ((gc < 0.0) == (ga < 0.0)) {
+      a = c, ga = gc;
+      if (side == -1)
+        gb *= 0.5; /* Illinois: halve the stale end */
+      side = -1;
+    } else {
+      b = c, gb = gc;
+      if (side == 1)
+        ga *= 0.5;
+      side = 1;
+    }
+    if (fabs(b - a) <= EVENT_TOL * fmax(1.0, fabs(c)))
+      break;
+  }
+  *at = c;
+  if (!keep || rc < 0)
+    memcpy(w->x, x1, N * sizeof *x1);
+  w->factor_dist = HUGE_VAL; /* the LU belongs to a trial point */
+  return rc;
+}
+
+/* Watch the event at the accepted point x (theta1; the step started at
+ * theta0 from xsave). Returns 1 when the path is to stop at the event
+ * (then x and *theta are its state and angle), else 0. */
+static int watch_event(walk *w, double theta0, double *theta) {
+  fz_path_event *ev = w->ev;
+  double g1;
+  if (!ev || !ev->g || !w->watching)
+    return 0;
+  g1 = ev->g(w->m, w->x, ev->ctx);
+  ev->gmax = fmax(ev->gmax, g1);
+  if (!ev->found && w->g_prev < 0.0 && g1 >= 0.0) {
+    double at;
+    locate_event(w, theta0, w->g_prev, *theta, g1, ev->stop, &at);
+    ev->found = 1;
+    ev->theta = at;
+    if (ev->stop) {
+      *theta = at;
+      w->g_prev = g1;
+      return 1;
+    }
+  }
+  w->g_prev = g1;
+  return 0;
+}
+
 /* Step along the path from *theta to exactly target, adapting *h. */
 static int walk_to(walk *w, double *theta, double target, double *h,
                    double hmax, fz_error *err) {
@@ -501,8 +588,7 @@ static int walk_to(walk *w, double *theta, double target, double *h,
             "iterations): last update %.3g, force residual %.3g N, constraint "
             "residual %.3g mm (scaled %.3g); likely cause: %s",
             th1 / DEG, step / DEG, iters, w->last_update,
-            w->m->stiff * w->res_force,
-            w->res_constraint, res, cause(status));
+            w->m->stiff * w->res_force, w->res_constraint, res, cause(status));
       /* The next try starts from the saved point with a shorter step:
        * from its tangent (still in w->tan) while the history fills, or
        * from a fresh start of the predictor. Newton factors afresh. */
@@ -516,8 +602,13 @@ static int walk_to(walk *w, double *theta, double target, double *h,
       w->theta_prev = *theta;
       w->have_prev = 1;
     }
-    *theta = th1;
-    history_push(w, th1);
+    {
+      const double theta0 = *theta;
+      *theta = th1;
+      history_push(w, th1);
+      if (watch_event(w, theta0, theta))
+        return 1; /* stopped at the event: *theta and x are there */
+    }
     if (w->nhist < PRED_MIN) {
       /* The tangent predicts the next step. Newton's last matrix was taken
        * an update or more before x, and the tangent from it is poor unless
@@ -572,6 +663,14 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
                   const fz_drive *drive, double every_deg, int order,
                   fz_path_fn fn, void *ctx, fz_solver_stats *stats,
                   fz_error *err) {
+  return fz_static_run_events(m, opt, drive, every_deg, order, fn, ctx, NULL,
+                              stats, err);
+}
+
+int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
+                         const fz_drive *drive, double every_deg, int order,
+                         fz_path_fn fn, void *ctx, fz_path_event *ev,
+                         fz_solver_stats *stats, fz_error *err) {
   walk w;
   fz_solver_stats local;
   const double from = drive->from_deg * DEG, to = drive->to_deg * DEG;
@@ -593,6 +692,12 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
   w.nc = m->nc;
   w.N = m->ndof + m->nc;
   w.drive_row = m->nc - 1;
+  w.ev = ev;
+  if (ev) {
+    ev->found = 0;
+    ev->theta = NAN;
+    ev->gmax = -HUGE_VAL;
+  }
   if (!(every > 0.0) || !isfinite(every) || from == to || !isfinite(from) ||
       !isfinite(to))
     return fz_error_set(err, -1,
@@ -637,7 +742,20 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
   h = fmin(hmax, every);
   if (from != 0.0 && (rc = walk_to(&w, &theta, from, &h, hmax, err)) < 0)
     goto done;
+  /* The event is watched from the first output point on; reached there
+   * already, it is there. */
+  if (ev && ev->g) {
+    w.watching = 1;
+    w.g_prev = ev->g(m, w.x, ev->ctx);
+    ev->gmax = w.g_prev;
+    if (w.g_prev >= 0.0) {
+      ev->found = 1;
+      ev->theta = theta;
+    }
+  }
   if ((rc = emit(&w, theta, order, fn, ctx, err)) < 0)
+    goto done;
+  if (ev && ev->found && ev->stop)
     goto done;
   while (theta != to) {
     double target = from + dir * (double)++k * every;
@@ -647,7 +765,10 @@ int fz_static_run(fz_model *m, const fz_solver_options *opt,
       goto done;
     if ((rc = emit(&w, theta, order, fn, ctx, err)) < 0)
       goto done;
+    if (ev && ev->found && ev->stop)
+      break; /* the path ends at the event, its point emitted */
   }
+  rc = 0;
 
 done:
   free(w.block);

@@ -291,6 +291,9 @@ scene leaf <<'EOF'
 flexzoo: 1
 defaults:
   drive: {from: 0, to: 90}
+  # Converged (the paper's 6 control points are too stiff: 2.1 % strain at
+  # 90 deg, which is warned about, and this run must be silent).
+  discretization: {control_points: 16, degree: 5, quadrature: 4}
   output: {every: 10, quantities: [torque], formats: [csv, json]}
 cases:
   - name: leaf
@@ -327,6 +330,7 @@ scene all <<'EOF'
 flexzoo: 1
 defaults:
   drive: {from: 0, to: 90}
+  discretization: {control_points: 16, degree: 5, quadrature: 4}
   output:
     every: 10
     quantities: [torque, stiffness, fixed_centrode, moving_centrode,

@@ -192,7 +192,8 @@ static void test_defaults(void) {
              strcmp(fz_quantity_name(FZ_Q_FREQUENCIES), "frequencies") == 0 &&
              fz_quantity_name(0) == NULL &&
              fz_quantity_name(FZ_Q_TORQUE | FZ_Q_STIFFNESS) == NULL &&
-             fz_quantity_name(1u << 8) == NULL,
+             strcmp(fz_quantity_name(FZ_Q_STRESS), "stress") == 0 &&
+             fz_quantity_name(1u << 30) == NULL,
          "fz_quantity_name");
 }
 

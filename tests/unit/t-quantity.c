@@ -28,7 +28,8 @@ int main(void) {
       words = 0;
     if (fz_quantity_slot(q) != total)
       cols = 0;
-    if (q->ncolumns < 1 || q->ncolumns > FZ_QUANTITY_MAX_COLUMNS)
+    /* Columns in CASE.csv, or a file of its own. */
+    if ((q->ncolumns < 1 && !q->file) || q->ncolumns > FZ_QUANTITY_MAX_COLUMNS)
       cols = 0;
     for (int k = 0; k < q->ncolumns; ++k) {
       /* A column name is unique over the whole table and carries a unit. */
@@ -47,7 +48,7 @@ int main(void) {
     if (q->solvers != ((1u << FZ_SOLVER_STATIC) | (1u << FZ_SOLVER_DYNAMIC)) &&
         !(q->why_not && strlen(q->why_not) > 20))
       why = 0;
-    if (!q->fill || !q->doc)
+    if ((!q->fill && !q->file) || !q->doc)
       fills = 0;
     if (q->need < FZ_NEED_STATE || q->need > FZ_NEED_MODES)
       fills = 0;
@@ -72,7 +73,7 @@ int main(void) {
          total, FZ_SAMPLE_MAX);
   tap_ok(why, "a quantity a solver kind lacks says why");
   tap_ok(figs, "every figure a row names exists %s", msg);
-  tap_ok(fills, "every row computes its values and has a need");
+  tap_ok(fills, "every row computes its values (or has a file) and a need");
   tap_ok(fz_quantity_find("torq", 4) == NULL &&
              fz_quantity_find("torque_Nmm", 10) == NULL &&
              fz_quantity_by_bit(3u) == NULL,
