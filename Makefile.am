@@ -179,6 +179,11 @@ TESTS += tests/dynamic/t-dynamic
 tests_exact_t_invariants_SOURCES = tests/exact/t-invariants.c tests/exact.c tests/exact.h
 tests_exact_t_invariants_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-invariants
+# Stress, the allowable rotation and the shape against exact solutions.
+check_PROGRAMS += tests/exact/t-strength
+tests_exact_t_strength_SOURCES = tests/exact/t-strength.c tests/exact.c tests/exact.h
+tests_exact_t_strength_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-strength
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).

@@ -91,8 +91,11 @@ static void recover(const fz_beam *bm, const loads *L, fz_beam_strain *s,
   double F[2], M;
   const double tx = s->n[1], ty = -s->n[0]; /* the unit tangent */
   section_forces(L, u, left, s->x, F, &M);
+  /* The loads on the part beyond the section pull it along the tangent
+   * (N > 0: tension) and turn it counter-clockwise (M > 0: bent to the left,
+   * the sign of the spline's own curvature). */
   s->eps = (F[0] * tx + F[1] * ty) / s->t;
-  s->kappa = -M / (s->t * s->t * s->t / 12.0);
+  s->kappa = M / (s->t * s->t * s->t / 12.0);
 }
 
 /* Samples per knot span to bracket the maximum, and the spans refined. */
