@@ -119,7 +119,8 @@ plugins_two_flexure_cross_la_LDFLAGS = $(FZ_PLUGIN_LDFLAGS)
 dist_scenario_DATA = \
 	share/scenarios/paper.yaml \
 	share/scenarios/reference.yaml \
-	share/scenarios/converged.yaml
+	share/scenarios/converged.yaml \
+	share/scenarios/design-notch.yaml
 dist_pkgdata_DATA = share/template/template.c
 # The README's picture (paper.yaml's fig4-icr-distance.png).
 EXTRA_DIST += share/doc/fig-icr-distance.png

@@ -56,8 +56,9 @@ typedef struct collect {
   const fz_case *c;
   unsigned quantities;
   fz_quantity_env env;
-  long nstrain;  /* output points whose strain was checked */
-  fz_sample row; /* the row in flight when rows are streamed */
+  long nstrain;            /* output points whose strain was checked */
+  const fz_path_event *ev; /* the allowable stress, watched (or NULL) */
+  fz_sample row;           /* the row in flight when rows are streamed */
 } collect;
 
 /* A warning of a kind (a short word), once per case; the caller prints
@@ -225,8 +226,12 @@ static int on_point(const fz_path_point *pt, void *ctx) {
   if (r->row_fn && r->row_fn(s, r->row_ctx) != 0)
     return -1;
   ++r->nsamples;
+  /* The shapes at their angles, and where a path stopped at yield ends
+   * (the designer's real stroke). */
   if ((c->quantities & FZ_Q_SHAPE) && r->shape_fn && pt->q &&
-      shape_angle(c->c, s->theta_deg) && emit_shape(c, pt) < 0)
+      (shape_angle(c->c, s->theta_deg) ||
+       (c->ev && c->ev->stop && c->ev->found && c->ev->theta == pt->theta)) &&
+      emit_shape(c, pt) < 0)
     return -1;
   return 0;
 }
@@ -413,6 +418,7 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
   col.res = res;
   col.c = c;
   col.quantities = c->output.quantities;
+  col.ev = NULL;
   res->allowable_deg = NAN;
   res->stress_ratio_max = NAN;
   memset(&ev, 0, sizeof ev);
@@ -424,6 +430,7 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
     ev.g = yield_event;
     ev.ctx = &yc;
     ev.stop = c->output.stop_at_yield;
+    col.ev = &ev;
   } else if (yield) {
     warn(res, "dynamic-yield",
          "the allowable rotation is located by the quasi-static "
@@ -441,7 +448,9 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
                               &res->stats, err);
   if (ev.g) {
     res->allowable_deg = ev.found ? ev.theta * (180.0 / M_PI) : NAN;
-    res->stress_ratio_max = ev.gmax + 1.0;
+    /* A path stopped at the event ends where the ratio is 1 (a trial step
+     * beyond it does not count). */
+    res->stress_ratio_max = ev.found && ev.stop ? 1.0 : ev.gmax + 1.0;
   }
   res->time_solve = fz_threadtime() - t0;
   res->wall_solve = fz_walltime() - w0;

@@ -657,9 +657,12 @@ static int cmd_run(const options *o) {
         fprintf(stderr, " %zu rows, %.3g s CPU", res->nsamples,
                 res->time_build + res->time_solve);
         if (c->material.yield_strength > 0.0 && isfinite(res->allowable_deg))
-          fprintf(stderr, ", yields at %.6g deg", res->allowable_deg);
+          fprintf(stderr, ", allowable rotation %.6g deg (%.4g MPa)",
+                  res->allowable_deg,
+                  c->material.yield_strength / c->material.safety_factor);
         else if (c->material.yield_strength > 0.0)
-          fprintf(stderr, ", below yield (%.3g of the allowable stress)",
+          fprintf(stderr, ", below the allowable %.4g MPa (at most %.3g of it)",
+                  c->material.yield_strength / c->material.safety_factor,
                   res->stress_ratio_max);
         fputc('\n', stderr);
       }

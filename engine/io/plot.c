@@ -442,12 +442,22 @@ static void fig_shape(FILE *f, const figure *fig, const plotted *p, size_t n) {
             "smax = smax > 0 ? smax : 1\n"
             "set cbrange [-smax:smax]\n",
             name, name, name);
-    fprintf(f, "set title \"%s: θ = %g° to %g°, every %g°", name,
-            c->drive.from_deg, c->drive.to_deg, c->output.shape_every_deg);
+    /* The angles from the data: a path stopped at yield ends early. */
+    fprintf(f,
+            "stats \"../%s-shape.csv\" using \"theta_deg\" nooutput\n"
+            "th_first = STATS_min; th_last = STATS_max\n"
+            "if (%d) { th_first = STATS_max; th_last = STATS_min }\n",
+            name, c->drive.to_deg < c->drive.from_deg);
+    fprintf(f, "set title sprintf(\"%s\\nθ = %%.4g° to %%.4g°, every %g°", name,
+            c->output.shape_every_deg);
     if (c->material.yield_strength > 0.0)
-      fprintf(f, "; allowable σ = %g MPa",
+      fprintf(f, "; allowable σ = %.4g MPa%%s",
               c->material.yield_strength / c->material.safety_factor);
-    fputs("\" noenhanced\n"
+    fputs("\", th_first, th_last", f);
+    if (c->material.yield_strength > 0.0)
+      fprintf(f, ", \\\n    %d && th_last != %.17g ? \" (reached)\" : \"\"",
+              c->output.stop_at_yield, c->drive.to_deg);
+    fputs(") noenhanced\n"
           "set xlabel \"x (mm)\"\n"
           "set ylabel \"y (mm)\"\n"
           "pb = \"\"; pth = NaN; px = NaN; py = NaN; pc = NaN\n",
@@ -472,7 +482,9 @@ static void fig_shape(FILE *f, const figure *fig, const plotted *p, size_t n) {
     next_element(f, &first);
     fprintf(f,
             "\"../%s-shape.csv\" using (strcol(\"beam\") eq \"body2\" && "
-            "column(\"s0_mm\") == 1 ? column(\"x_mm\") : NaN):\"y_mm\": \\\n"
+            "column(\"s0_mm\") == 1 && \\\n"
+            "      column(\"theta_deg\") == th_last ? column(\"x_mm\") : "
+            "NaN):\"y_mm\": \\\n"
             "    (sprintf(\"%%g°\", column(\"theta_deg\"))) with labels left "
             "offset 0.6,0 font \",9\" textcolor rgb \"gray30\" notitle",
             name);

@@ -286,7 +286,7 @@ int fz_model_body_outline(const fz_model *m, const double *q, int body,
                           double seg[2][2]) {
   /* The clamp points on the body, where they are in @p q, and the edge
    * vector of a clamp (for a body held at one point). */
-  double pts[32][2], edge[2] = {0.0, 0.0};
+  double pts[32][2], edge[2] = {0.0, 0.0}, tend = 0.0;
   int n = 0, have_edge = 0;
   const double th = q[m->body_off + 2], c = cos(th), s = sin(th);
   for (int k = 0; k < m->ncons && n < 32; ++k) {
@@ -305,6 +305,13 @@ int fz_model_body_outline(const fz_model *m, const double *q, int body,
       }
       continue;
     }
+    if (cn->s1.spline >= 0 && cn->s1.spline < m->nsplines) {
+      /* The beam's thickness where it meets the body: the edge must
+       * reach beyond the beam's surfaces (a notch's ends are thick). */
+      const int i = cn->s1.spline;
+      tend = fmax(tend, fz_model_spline_thickness(
+                            m, i, cn->s1.u * fz_model_spline_length(m, i)));
+    }
     pts[n][0] = v[0] + (body ? q[m->body_off] : 0.0);
     pts[n][1] = v[1] + (body ? q[m->body_off + 1] : 0.0);
     ++n;
@@ -315,7 +322,7 @@ int fz_model_body_outline(const fz_model *m, const double *q, int body,
     /* Along the line through the points (or the edge at one point), from
      * the first to the last projection, a quarter of the hinge beyond. */
     double d[2] = {edge[0], edge[1]}, lo = 0.0, hi = 0.0, len;
-    const double ext = 0.25 * m->lscale;
+    const double ext = fmax(0.25 * m->lscale, 0.5 * tend + 0.1 * m->lscale);
     for (int i = 1; i < n; ++i) {
       const double dx = pts[i][0] - pts[0][0], dy = pts[i][1] - pts[0][1];
       if (hypot(dx, dy) > hypot(d[0], d[1]) * 1e-9 + 1e-12 * m->lscale &&

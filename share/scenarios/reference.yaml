@@ -25,6 +25,15 @@ defaults:
     E: 20000          # Young's modulus, MPa, > 0 (default 20000)
     nu: 0.45          # Poisson's ratio, -, in (-1, 0.5) (default 0.45; recorded only)
     density: 1.2e-9   # t/mm^3, > 0 (default 1.2e-9; used in dynamic mode)
+    # yield_strength: 300  # MPa, > 0 (default: none). With it, CASE.json has
+                      # allowable_rotation_deg: the first rotation where the
+                      # largest surface stress reaches yield_strength /
+                      # safety_factor, located on the path to the solver's
+                      # tolerance (static solver), or null and the largest
+                      # stress ratio stress_ratio_max; stress beyond it is
+                      # warned about
+    safety_factor: 1  # >= 1, <= 1e6: the allowable stress is yield_strength
+                      # divided by it (default 1)
   section:
     depth: 1          # out-of-plane thickness of the beams, mm, > 0 (default 1)
   discretization:
@@ -54,19 +63,33 @@ defaults:
   output:
     every: 1          # deg between output rows, > 0 (default 1)
     # Non-empty list of: torque, stiffness, fixed_centrode, moving_centrode,
-    # icr_distance, inflection, reference_point, frequencies.
+    # icr_distance, inflection, reference_point, frequencies, stress, shape.
     # Default: the first six. Only what is asked for is computed: torque
     # alone needs no path derivatives, the centrodes, icr_distance and
     # stiffness first-order ones, inflection second-order ones; frequencies
     # (the three lowest natural frequencies, Hz, columns f1_Hz..f3_Hz) need
     # the mass matrix. The dynamic solver has no stiffness and no
     # frequencies (both belong to quasi-static equilibria) and adds a
-    # time_s column.
+    # time_s column. stress: the largest surface stress |E (eps +- kappa t/2)|
+    # over every beam, maximised along it (columns stress_max_MPa,
+    # strain_max, stress_beam, stress_s0_mm: the beam and the reference arc
+    # length where it is); no path derivatives. shape: the deformed hinge in
+    # <outdir>/CASE-shape.csv (theta_deg, beam, s0_mm, x_mm, y_mm,
+    # thickness_mm, stress_top_MPa, stress_bottom_MPa and the surfaces'
+    # points xtop_mm .. ybottom_mm; "top" is the left of the beam's
+    # direction; rows beam = body1, body2 give each body's edge) and the
+    # figure plots/fig-shape.
     quantities: [torque, stiffness, fixed_centrode, moving_centrode,
                  icr_distance, inflection]
     formats: [csv]    # non-empty list of: csv, json (default [csv]); CASE.json
                       # with the settings, the cost and the solver's record
                       # is always written, with the rows too when json is listed
+    stop_at_yield: false  # true: the path ends at the allowable rotation
+                      # (needs material.yield_strength) (default false)
+    shape_points: 41  # points per beam in CASE-shape.csv, 2..10000 (default 41)
+    shape_every: 15   # deg between the shapes, a multiple of every, > 0; the
+                      # last angle (and a stop at yield) always has one
+                      # (default 15)
     plots: true       # true | false: write gnuplot scripts of the paper's
                       # figures to <outdir>/plots and draw them (SVG, PNG) if
                       # gnuplot was found at configure time (default true)

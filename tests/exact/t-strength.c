@@ -238,7 +238,7 @@ static void allowable(void) {
 
   snprintf(yaml, sizeof yaml,
            "%s  material: {yield_strength: 100, safety_factor: 2}\n"
-           "  output: {every: 15, quantities: [torque, stress],"
+           "  output: {every: 15, quantities: [torque, stress, shape],"
            " stop_at_yield: true}\n"
            "cases:\n  - name: leaf\n    hinge: {plugin: leaf}\n",
            head);
@@ -253,6 +253,8 @@ static void allowable(void) {
     tap_ok(n == 2, "stop_at_yield: rows 0 deg and the end, %zu rows", n);
     tap_rel(n ? stress_of(&r, n - 1)[0] : NAN, 50.0, 1e-8,
             "stop_at_yield: its stress is the allowable 50 MPa");
+    tap_rel(r.sh.n ? r.sh.rows[r.sh.n - 1].theta_deg : NAN, exact / 2.0, 1e-9,
+            "stop_at_yield: the last shape is at the allowable rotation");
   }
   run_free(&r);
 
@@ -503,6 +505,55 @@ static void recovery(const char *plugin, int n) {
   fz_model_free(m);
 }
 
+/* ------------------------------------------- the design example --- */
+
+/* share/scenarios/design-notch.yaml: every hinge stops at its allowable
+ * rotation, which for a pure moment is exact: sigma_a depth tmin^2 / 6
+ * times the compliance F(L) (DESIGN.md 1). */
+static void design_example(void) {
+  char path[4096];
+  fz_error err = {0};
+  const char *top = getenv("FZ_TOP_SRCDIR");
+  fz_scenario *sc;
+  snprintf(path, sizeof path, "%s/share/scenarios/design-notch.yaml",
+           top && *top ? top : ".");
+  sc = fz_scenario_load(path, &err);
+  tap_ok(sc && sc->ncases == 3, "design-notch.yaml: 3 cases (%s)", err.msg);
+  for (int k = 0; sc && k < sc->ncases; ++k) {
+    const fz_case *c = &sc->cases[k];
+    fz_run_result res;
+    fz_exact ex;
+    const double A[2] = {95.0, 0.0};
+    double tmin = 0.0, want;
+    fz_model *m;
+    memset(&res, 0, sizeof res);
+    m = fz_case_build(c, reg, path, &res, &err);
+    if (!m || fz_case_solve(c, m, path, &res, &err) < 0) {
+      tap_ok(0, "design-notch.yaml, %s: %s", c->name, err.msg);
+      fz_model_free(m);
+      fz_run_result_clear(&res);
+      continue;
+    }
+    fz_exact_init(&ex, m, 0, A);
+    tmin = fz_model_spline_thickness(m, 0, 5.0); /* the neck, mid-gap */
+    want = c->material.yield_strength / c->material.safety_factor * c->depth *
+           tmin * tmin / 6.0 * ex.FL / DEG;
+    tap_rel(res.allowable_deg, want, 1e-7,
+            c->name); /* the example's own settings: converged to 1e-7 */
+    tap_ok(res.nsamples > 0 &&
+               fabs(res.samples[res.nsamples - 1].theta_deg -
+                    res.allowable_deg) < 1e-12 &&
+               res.nwarnings == 0,
+           "design-notch.yaml, %s: the path stops at %.6g deg, without "
+           "warnings (%d)",
+           c->name, res.allowable_deg, res.nwarnings);
+    list_warnings(&(run){.res = res});
+    fz_model_free(m);
+    fz_run_result_clear(&res);
+  }
+  fz_scenario_free(sc);
+}
+
 /* ------------------------------------------------------------ warnings --- */
 
 static void warnings(void) {
@@ -558,6 +609,7 @@ int main(void) {
   recovery("two-flexure-cross", 20);
   recovery("solid-cross", 41);
   warnings();
+  design_example();
   fz_registry_free(reg);
   tap_plan(tap_count_);
   return tap_done();
