@@ -67,34 +67,112 @@ double fz_beam_u_of_fraction(const fz_beam *bm, double at) {
   return 0.5 * (lo + hi);
 }
 
-void fz_beam_strain_at(const fz_beam *bm, const double *P, double u, int left,
-                       fz_beam_strain *out) {
-  double d[3 * (FZ_BSPLINE_MAX_DEGREE + 1)];
-  const int p = bm->p, first = fz_beam_basis(bm, u, left, 2, d);
-  double x = 0, y = 0, dx = 0, dy = 0, ex = 0, ey = 0, sig = 0, dsig = 0;
+/* The strains from the basis d (N, N', N'' of the span at @p first) with
+ * the reference s0, |p0'| and thickness known. */
+static void strain_from_basis(const fz_beam *bm, const double *P, int first,
+                              const double *d, double s0, double J0, double t,
+                              int curvature, fz_beam_strain *out) {
+  const int p = bm->p;
+  const double *Q = P + 2 * first;
+  double x = 0, y = 0, dx = 0, dy = 0, ex = 0, ey = 0;
   for (int j = 0; j <= p; ++j) {
-    const double px = P[2 * (first + j)], py = P[2 * (first + j) + 1];
-    const double xi = bm->xi[first + j];
-    x += d[j] * px;
-    y += d[j] * py;
-    dx += d[p + 1 + j] * px;
-    dy += d[p + 1 + j] * py;
-    ex += d[2 * (p + 1) + j] * px;
-    ey += d[2 * (p + 1) + j] * py;
-    sig += d[j] * xi;
-    dsig += d[p + 1 + j] * xi;
+    x += d[j] * Q[2 * j];
+    y += d[j] * Q[2 * j + 1];
+    dx += d[p + 1 + j] * Q[2 * j];
+    dy += d[p + 1 + j] * Q[2 * j + 1];
   }
+  if (curvature)
+    for (int j = 0; j <= p; ++j) {
+      ex += d[2 * (p + 1) + j] * Q[2 * j];
+      ey += d[2 * (p + 1) + j] * Q[2 * j + 1];
+    }
   {
-    const double J0 = bm->L * dsig, a2 = dx * dx + dy * dy, a = sqrt(a2);
-    out->s0 = bm->L * sig;
+    const double a2 = dx * dx + dy * dy, a = sqrt(a2);
+    out->s0 = s0;
     out->eps = a / J0 - 1.0;
-    out->kappa = (dx * ey - dy * ex) / (a2 * J0);
-    out->t = fz_beam_thickness(bm, out->s0);
+    out->kappa = curvature ? (dx * ey - dy * ex) / (a2 * J0) : NAN;
+    out->t = t;
     out->x[0] = x;
     out->x[1] = y;
     out->n[0] = -dy / a; /* the tangent turned by +90 deg */
     out->n[1] = dx / a;
   }
+}
+
+void fz_beam_strain_at(const fz_beam *bm, const double *P, double u, int left,
+                       int curvature, fz_beam_strain *out) {
+  double d[3 * (FZ_BSPLINE_MAX_DEGREE + 1)], sig = 0, dsig = 0;
+  const int p = bm->p, first = fz_beam_basis(bm, u, left, curvature ? 2 : 1, d);
+  for (int j = 0; j <= p; ++j) {
+    sig += d[j] * bm->xi[first + j];
+    dsig += d[p + 1 + j] * bm->xi[first + j];
+  }
+  strain_from_basis(bm, P, first, d, bm->L * sig, bm->L * dsig,
+                    fz_beam_thickness(bm, bm->L * sig), curvature, out);
+}
+
+void fz_beam_strain_sample(const fz_beam *bm, const double *P, int k,
+                           int curvature, fz_beam_strain *out) {
+  const fz_beam_sample *sm = &bm->samples[k];
+  strain_from_basis(bm, P, sm->first, bm->sN + (size_t)k * 3 * (bm->p + 1),
+                    sm->s0, sm->J0, sm->t, curvature, out);
+}
+
+/* The sample table (see fz_beam): SAMPLES_PER_SPAN points from the start of
+ * every non-empty span, the left side of a C0 break (a knot of
+ * multiplicity p or more) and of the end. */
+#define SAMPLES_PER_SPAN 2
+static int build_samples(fz_beam *bm) {
+  const int n = bm->n, p = bm->p;
+  int count = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    count = 0;
+    for (int k = p; k < n; ++k) {
+      const double u0 = bm->knots[k], u1 = bm->knots[k + 1];
+      int mult = 1;
+      if (!(u1 > u0))
+        continue;
+      while (k + 1 + mult < n + p + 1 && bm->knots[k + 1 + mult] == u1)
+        ++mult;
+      for (int j = 0; j <= SAMPLES_PER_SPAN; ++j) {
+        const int end = j == SAMPLES_PER_SPAN;
+        double d[3 * (FZ_BSPLINE_MAX_DEGREE + 1)], u, sig = 0, dsig = 0;
+        fz_beam_sample *sm;
+        /* The span's end only at a break or the beam's end: elsewhere the
+         * next span's start is the same point. */
+        if (end && !(u1 >= 1.0 || mult >= p))
+          continue;
+        if (pass == 0) {
+          ++count;
+          continue;
+        }
+        u = end ? u1 : u0 + (u1 - u0) * j / SAMPLES_PER_SPAN;
+        sm = &bm->samples[count];
+        fz_bspline_basis(bm->knots, p, k, u, 2, d);
+        for (int i = 0; i <= p; ++i) {
+          sig += d[i] * bm->xi[k - p + i];
+          dsig += d[p + 1 + i] * bm->xi[k - p + i];
+        }
+        memcpy(bm->sN + (size_t)count * 3 * (p + 1), d,
+               3 * (size_t)(p + 1) * sizeof *d);
+        sm->u = u;
+        sm->s0 = bm->L * sig;
+        sm->J0 = bm->L * dsig;
+        sm->t = fz_beam_thickness(bm, sm->s0);
+        sm->first = k - p;
+        sm->left = end;
+        ++count;
+      }
+    }
+    if (pass == 0) {
+      bm->samples = malloc((size_t)count * sizeof *bm->samples);
+      bm->sN = malloc((size_t)count * 3 * (p + 1) * sizeof *bm->sN);
+      if (!bm->samples || !bm->sN)
+        return -1;
+    }
+  }
+  bm->nsamples = count;
+  return 0;
 }
 
 void fz_beam_reference(const fz_beam *bm, double *P) {
@@ -247,6 +325,8 @@ void fz_beam_clear(fz_beam *bm) {
   free(bm->xi);
   free(bm->gp);
   free(bm->gN);
+  free(bm->samples);
+  free(bm->sN);
   memset(bm, 0, sizeof *bm);
 }
 
@@ -388,6 +468,10 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
       gsl_integration_glfixed_table_free(tabm);
   }
   gsl_integration_glfixed_table_free(tab);
+  if (build_samples(bm) < 0) {
+    fz_beam_clear(bm);
+    return fz_error_set(err, -1, "out of memory");
+  }
   return 0;
 }
 

@@ -36,7 +36,20 @@ typedef struct fz_beam {
   int ngauss;
   fz_gauss_point *gp;
   double *gN; /* per Gauss point: 2 x (p + 1) values of N', N'' */
+  /* Fixed sample points for the search of the largest strain (stress.c):
+   * the start and middle of every span, both sides of a C0 break, the end;
+   * in increasing u, with their basis N, N', N'' (3 x (p + 1) each). */
+  int nsamples;
+  struct fz_beam_sample *samples;
+  double *sN;
 } fz_beam;
+
+/** A sample point of the strain search. */
+typedef struct fz_beam_sample {
+  double u, s0, J0, t; /* parameter, reference arc length, |p0'|, thickness */
+  int first;           /* first control point of the span */
+  int left;            /* 1: the left-sided value at a break (or the end) */
+} fz_beam_sample;
 
 /**
  * Build beam data. @p breaks (fractions of the reference length in (0,1),
@@ -66,9 +79,16 @@ typedef struct fz_beam_strain {
 
 /** The strains of the beam with control points P at parameter u (@p left:
  * the left-sided value at a break). The fibre at distance y along n has
- * strain eps - kappa y. */
+ * strain eps - kappa y. Without @p curvature, kappa is NaN (the section
+ * forces give it) and the second derivatives are not evaluated. */
 void fz_beam_strain_at(const fz_beam *bm, const double *P, double u, int left,
-                       fz_beam_strain *out);
+                       int curvature, fz_beam_strain *out);
+
+/** The strains at sample point @p k of the beam's table, from its stored
+ * basis: position and normal, eps, and kappa when @p curvature (else NaN;
+ * the section forces give it). */
+void fz_beam_strain_sample(const fz_beam *bm, const double *P, int k,
+                           int curvature, fz_beam_strain *out);
 
 /** Reference control points, 2n values (x0, y0, x1, ...). */
 void fz_beam_reference(const fz_beam *bm, double *P);

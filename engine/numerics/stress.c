@@ -16,6 +16,7 @@
 #include <config.h>
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "model_internal.h"
 
@@ -98,21 +99,26 @@ static void recover(const fz_beam *bm, const loads *L, fz_beam_strain *s,
   s->kappa = M / (s->t * s->t * s->t / 12.0);
 }
 
-/* Samples per knot span to bracket the maximum, and the spans refined. */
-#define SAMPLES 6
-#define REFINE 3
-/* Brent's tolerance on the parameter (relative to the span); the maximum
- * of a smooth peak is flat, so its place is known to about the square
- * root of the rounding of the strain anyway. */
-#define BRENT_TOL 1e-12
-#define BRENT_MAXIT 100
+/* Candidates refined, at most, and how close to the best a candidate's
+ * estimate must come to be refined at all (the parabolic estimates are far
+ * better than that). */
+#define CANDIDATES 4
+/* Beams whose constraint forces are kept between the search and the
+ * refinement. */
+#define MAX_BEAMS_LOADED 16
+#define REFINE_MARGIN 1e-4
+/* The refinement stops when a parabolic step moves less than this part of
+ * the bracket (the value is then exact to its square) or after so many
+ * evaluations. */
+#define REFINE_TOL 1e-8
+#define REFINE_MAXIT 40
 
 /* The largest strain of either surface at u: from the section forces when
  * @p L is given (an equilibrium), else from the spline. */
 static double surface(const fz_beam *bm, const double *P, const loads *L,
                       double u, int left, fz_beam_strain *st) {
   fz_beam_strain s;
-  fz_beam_strain_at(bm, P, u, left, &s);
+  fz_beam_strain_at(bm, P, u, left, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, left);
   if (st)
@@ -120,130 +126,244 @@ static double surface(const fz_beam *bm, const double *P, const loads *L,
   return fabs(s.eps) + 0.5 * fabs(s.kappa) * s.t;
 }
 
-/* Brent's maximisation of surface() on [a, b] from the bracket point x. */
-static double brent_max(const fz_beam *bm, const double *P, const loads *L,
-                        double a, double b, double x, double *fx_out) {
+/* One point of the search along a beam: a table sample, or either side of
+ * an interior constraint site (where the section forces jump). */
+typedef struct point {
+  double u, f;
+  int left;
+  int cut; /* a jump between the previous point and this one */
+} point;
+
+/* A local maximum of the points, with its neighbours in its segment
+ * (ua = u or ub = u at a segment end). */
+typedef struct candidate {
+  int beam;
+  double est; /* estimated maximum (the parabola through the three) */
+  double ua, fa, u, f, ub, fb;
+  int left;
+} candidate;
+
+/* Safeguarded successive parabolic interpolation for the maximum of
+ * surface() in the bracket a < m < b with f(m) >= f(a), f(b): superlinear
+ * on a smooth peak, golden sections when a step misbehaves. */
+static double refine(const fz_beam *bm, const double *P, const loads *L,
+                     double a, double fa, double m, double fm, double b,
+                     double fb, double *u_out) {
   const double cg = 0.3819660112501051; /* (3 - sqrt 5) / 2 */
-  const double tol = BRENT_TOL * (b - a);
-  double w = x, v = x, fx = -surface(bm, P, L, x, 0, NULL), fw = fx, fv = fx;
-  double d = 0.0, e = 0.0;
-  for (int it = 0; it < BRENT_MAXIT; ++it) {
-    const double xm = 0.5 * (a + b), tol1 = tol + 1e-16 * fabs(x),
-                 tol2 = 2.0 * tol1;
-    double u, fu;
-    if (fabs(x - xm) <= tol2 - 0.5 * (b - a))
-      break;
-    if (fabs(e) > tol1) { /* parabolic step through x, w, v */
-      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw),
-             p = (x - v) * q - (x - w) * r;
-      q = 2.0 * (q - r);
-      if (q > 0.0)
-        p = -p;
-      q = fabs(q);
-      if (fabs(p) < fabs(0.5 * q * e) && p > q * (a - x) && p < q * (b - x)) {
-        e = d;
-        d = p / q;
-        u = x + d;
-        if (u - a < tol2 || b - u < tol2)
-          d = x < xm ? tol1 : -tol1;
+  const double tol = REFINE_TOL * (b - a);
+  for (int it = 0; it < REFINE_MAXIT && b - a > 2.0 * tol; ++it) {
+    const double da = m - a, db = m - b;
+    const double num = da * da * (fm - fb) - db * db * (fm - fa);
+    const double den = da * (fm - fb) - db * (fm - fa);
+    double v = den != 0.0 ? m - 0.5 * num / den : NAN, fv;
+    const int parabolic = isfinite(v) && v > a + tol && v < b - tol;
+    if (parabolic && fabs(v - m) < tol)
+      break; /* converged: the vertex is where we are */
+    if (!parabolic || fabs(v - m) < tol)
+      v = m - a > b - m ? m - cg * (m - a) : m + cg * (b - m);
+    fv = surface(bm, P, L, v, 0, NULL);
+    if (fv > fm) {
+      if (v < m) {
+        b = m;
+        fb = fm;
       } else {
-        e = (x < xm ? b : a) - x;
-        d = cg * e;
+        a = m;
+        fa = fm;
       }
+      m = v;
+      fm = fv;
+    } else if (v < m) {
+      a = v;
+      fa = fv;
     } else {
-      e = (x < xm ? b : a) - x;
-      d = cg * e;
-    }
-    u = fabs(d) >= tol1 ? x + d : x + (d > 0 ? tol1 : -tol1);
-    fu = -surface(bm, P, L, u, 0, NULL);
-    if (fu <= fx) {
-      if (u < x)
-        b = x;
-      else
-        a = x;
-      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
-    } else {
-      if (u < x)
-        a = u;
-      else
-        b = u;
-      if (fu <= fw || w == x) {
-        v = w, fv = fw, w = u, fw = fu;
-      } else if (fu <= fv || v == x || v == w) {
-        v = u, fv = fu;
-      }
+      b = v;
+      fb = fv;
     }
   }
-  *fx_out = -fx;
-  return x;
+  *u_out = m;
+  return fm;
+}
+
+/* The points of beam @p bm in increasing u, with the sides of the interior
+ * constraint sites of @p L; returns their number (at most the table's plus
+ * two per site). */
+static int beam_points(const fz_beam *bm, const double *P, const loads *L,
+                       point *pt) {
+  double site[MAX_LOADS];
+  int nsite = 0, np = 0, next = 0;
+  for (int k = 0; L && k < L->n; ++k)
+    if (L->u[k] > 0.0 && L->u[k] < 1.0) {
+      int at = nsite++;
+      while (at > 0 && site[at - 1] > L->u[k]) { /* sorted, small */
+        site[at] = site[at - 1];
+        --at;
+      }
+      site[at] = L->u[k];
+    }
+  for (int k = 0; k < bm->nsamples; ++k) {
+    const fz_beam_sample *sm = &bm->samples[k];
+    fz_beam_strain st;
+    int cut = k > 0 && bm->samples[k - 1].u == sm->u; /* a C0 break */
+    /* Sites before this sample: both sides evaluated (where the table has
+     * no point on a side already). */
+    while (next < nsite && site[next] <= sm->u) {
+      const double us = site[next++];
+      const int on = us == sm->u;
+      if (next > 1 && site[next - 2] == us)
+        continue; /* two constraints at one site */
+      if (!(on && sm->left)) {
+        pt[np].u = us;
+        pt[np].left = 1;
+        pt[np].f = surface(bm, P, L, us, 1, NULL);
+        pt[np].cut = 0;
+        ++np;
+      }
+      if (!on) {
+        pt[np].u = us;
+        pt[np].left = 0;
+        pt[np].f = surface(bm, P, L, us, 0, NULL);
+        pt[np].cut = 1;
+        ++np;
+      } else {
+        cut = !sm->left;
+      }
+    }
+    fz_beam_strain_sample(bm, P, k, L == NULL, &st);
+    if (L)
+      recover(bm, L, &st, sm->u, sm->left);
+    pt[np].u = sm->u;
+    pt[np].left = sm->left;
+    pt[np].f = fabs(st.eps) + 0.5 * fabs(st.kappa) * st.t;
+    pt[np].cut = cut;
+    ++np;
+  }
+  return np;
+}
+
+/* Keep the CANDIDATES best estimates, sorted. */
+static void keep(candidate *best, int *n, const candidate *c) {
+  int at;
+  if (*n == CANDIDATES && !(c->est > best[*n - 1].est))
+    return;
+  at = *n < CANDIDATES ? (*n)++ : CANDIDATES - 1;
+  while (at > 0 && best[at - 1].est < c->est) {
+    best[at] = best[at - 1];
+    --at;
+  }
+  best[at] = *c;
 }
 
 int fz_model_strain_peak(const fz_model *m, const double *q,
                          const double *lambda, fz_strain_peak *peak) {
+  candidate best[CANDIDATES];
+  loads Lb[MAX_BEAMS_LOADED];
+  int nbest = 0, maxpts = 0;
+  point *pt;
   peak->strain = -1.0;
   peak->beam = -1;
   peak->s0 = NAN;
+  for (int i = 0; i < m->nsplines; ++i)
+    if (m->beams[i].nsamples + 2 * MAX_LOADS > maxpts)
+      maxpts = m->beams[i].nsamples + 2 * MAX_LOADS;
+  if (!(pt = malloc((size_t)maxpts * sizeof *pt)))
+    return -1;
+  /* Every beam's local maxima of the points, estimated by parabolas. */
   for (int i = 0; i < m->nsplines; ++i) {
     const fz_beam *bm = &m->beams[i];
     const double *P = q + m->off[i];
-    loads Lb, *L = NULL;
+    const loads *L = NULL;
+    int np;
     if (lambda) {
-      spline_loads(m, q, lambda, i, &Lb);
-      L = &Lb;
+      L = &Lb[i < MAX_BEAMS_LOADED ? i : 0];
+      spline_loads(m, q, lambda, i, (loads *)L);
     }
-    /* The best sample of every span, and the REFINE best spans. */
-    double best[REFINE][3]; /* value, u of the sample, span index */
-    int nbest = 0;
-    for (int k = bm->p; k < bm->n; ++k) {
-      const double u0 = bm->knots[k], u1 = bm->knots[k + 1];
-      double fmax = -1.0, umax = u0;
-      if (!(u1 > u0))
+    np = beam_points(bm, P, L, pt);
+    for (int k = 0; k < np; ++k) {
+      const int has_a = k > 0 && !pt[k].cut,
+                has_b = k + 1 < np && !pt[k + 1].cut;
+      candidate c;
+      if ((has_a && pt[k - 1].f > pt[k].f) ||
+          (has_b && pt[k + 1].f > pt[k].f) || !isfinite(pt[k].f))
         continue;
-      for (int j = 0; j <= SAMPLES; ++j) {
-        const double u = u0 + (u1 - u0) * j / SAMPLES;
-        /* The span's own side of a break at its ends. */
-        const double f = surface(bm, P, L, u, j == SAMPLES, NULL);
-        if (f > fmax) {
-          fmax = f;
-          umax = u;
+      c.beam = i;
+      c.u = pt[k].u;
+      c.f = pt[k].f;
+      c.left = pt[k].left;
+      c.ua = has_a ? pt[k - 1].u : c.u;
+      c.fa = has_a ? pt[k - 1].f : c.f;
+      c.ub = has_b ? pt[k + 1].u : c.u;
+      c.fb = has_b ? pt[k + 1].f : c.f;
+      c.est = c.f;
+      if (has_a && has_b) {
+        const double da = c.u - c.ua, db = c.u - c.ub;
+        const double num = da * da * (c.f - c.fb) - db * db * (c.f - c.fa);
+        const double den = da * (c.f - c.fb) - db * (c.f - c.fa);
+        if (den != 0.0) {
+          /* The vertex's value: f - (num/den)^2 / 4 * curvature term. */
+          const double v = c.u - 0.5 * num / den;
+          const double fa = c.fa, fm = c.f, fb = c.fb;
+          const double la = (v - c.u) * (v - c.ub) /
+                            ((c.ua - c.u) * (c.ua - c.ub)),
+                       lm = (v - c.ua) * (v - c.ub) /
+                            ((c.u - c.ua) * (c.u - c.ub)),
+                       lb = (v - c.ua) * (v - c.u) /
+                            ((c.ub - c.ua) * (c.ub - c.u));
+          const double e = la * fa + lm * fm + lb * fb;
+          if (isfinite(e) && e > c.est)
+            c.est = e;
         }
       }
-      /* Keep the REFINE largest, sorted. */
-      if (nbest < REFINE || fmax > best[nbest - 1][0]) {
-        int at = nbest < REFINE ? nbest++ : REFINE - 1;
-        while (at > 0 && best[at - 1][0] < fmax) {
-          best[at][0] = best[at - 1][0];
-          best[at][1] = best[at - 1][1];
-          best[at][2] = best[at - 1][2];
-          --at;
+      keep(best, &nbest, &c);
+    }
+  }
+  free(pt);
+  /* Refine the best, and any other whose estimate comes close to it. */
+  for (int r = 0; r < nbest; ++r) {
+    const candidate *c = &best[r];
+    const fz_beam *bm = &m->beams[c->beam];
+    const double *P = q + m->off[c->beam];
+    const loads *L = NULL;
+    double f = c->f, u = c->u;
+    int left = c->left;
+    if (r > 0 && c->est < peak->strain * (1.0 - REFINE_MARGIN))
+      break;
+    if (lambda) {
+      /* The loads of the beam, kept when there were not too many beams. */
+      L = &Lb[c->beam < MAX_BEAMS_LOADED ? c->beam : 0];
+      if (c->beam >= MAX_BEAMS_LOADED || m->nsplines > MAX_BEAMS_LOADED)
+        spline_loads(m, q, lambda, c->beam, (loads *)L);
+    }
+    if (c->ua < c->u && c->u < c->ub &&
+        !(c->fa >= c->f * (1.0 - 1e-14) && c->fb >= c->f * (1.0 - 1e-14))) {
+      /* (Flat to rounding, as a leaf under a pure moment: nothing to
+       * refine.) */
+      f = refine(bm, P, L, c->ua, c->fa, c->u, c->f, c->ub, c->fb, &u);
+      left = 0;
+    } else if (c->ua < c->u || c->u < c->ub) {
+      /* At a segment end: the maximum is there, unless the strain rises
+       * into the interval first (then it is bracketed). */
+      const double o = c->ua < c->u ? c->ua : c->ub,
+                   fo = c->ua < c->u ? c->fa : c->fb;
+      const double mid = 0.5 * (c->u + o);
+      const double fmid = surface(bm, P, L, mid, 0, NULL);
+      if (fmid > c->f) {
+        double uu;
+        const double fr =
+            o < c->u ? refine(bm, P, L, o, fo, mid, fmid, c->u, c->f, &uu)
+                     : refine(bm, P, L, c->u, c->f, mid, fmid, o, fo, &uu);
+        if (fr > f) {
+          f = fr;
+          u = uu;
+          left = 0;
         }
-        best[at][0] = fmax;
-        best[at][1] = umax;
-        best[at][2] = k;
       }
     }
-    for (int r = 0; r < nbest; ++r) {
-      const int k = (int)best[r][2];
-      const double u0 = bm->knots[k], u1 = bm->knots[k + 1];
-      const double h = (u1 - u0) / SAMPLES;
-      /* The bracket around the best sample, inside the span. */
-      const double a = fmax(u0, best[r][1] - h), b = fmin(u1, best[r][1] + h);
-      double f = best[r][0], u = best[r][1];
-      if (b > a) {
-        double fb;
-        const double ub = brent_max(bm, P, L, a, b, u, &fb);
-        if (fb > f) {
-          f = fb;
-          u = ub;
-        }
-      }
-      if (f > peak->strain) {
-        fz_beam_strain st;
-        surface(bm, P, L, u, u >= u1, &st);
-        peak->strain = f;
-        peak->beam = i;
-        peak->s0 = st.s0;
-      }
+    if (f > peak->strain) {
+      fz_beam_strain st;
+      surface(bm, P, L, u, left, &st);
+      peak->strain = f;
+      peak->beam = c->beam;
+      peak->s0 = st.s0;
     }
   }
   return isfinite(peak->strain) && peak->beam >= 0 ? 0 : -1;
@@ -263,7 +383,7 @@ void fz_model_spline_strain(const fz_model *m, const double *q,
   const fz_beam *bm = &m->beams[i];
   const double u = fz_beam_u_of_fraction(bm, at);
   fz_beam_strain s;
-  fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, &s);
+  fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, lambda == NULL, &s);
   if (lambda) {
     loads L;
     spline_loads(m, q, lambda, i, &L);

@@ -833,9 +833,9 @@ static int cmd_process(int argc, char **argv) {
   qsort(cpu, (size_t)n, sizeof *cpu, cmp_double);
   {
     struct rusage ru;
-    const double rss =
-        getrusage(RUSAGE_CHILDREN, &ru) == 0 ? (double)ru.ru_maxrss / 1024.0
-                                              : 0.0;
+    const double rss = getrusage(RUSAGE_CHILDREN, &ru) == 0
+                           ? (double)ru.ru_maxrss / 1024.0
+                           : 0.0;
     printf("%.2f %.2f %.2f %.1f\n", 1e3 * wall[n / 2], 1e3 * wall[0],
            1e3 * cpu[n / 2], rss);
   }
@@ -850,6 +850,39 @@ static int cmd_process(int argc, char **argv) {
  * "median_ms min_ms". The same source builds against any flexzoo since
  * the case API of its first version, so two builds can be timed side by
  * side in one session. */
+/* A case as `flexzoo run` solves it; since issue 13 the deformed shape
+ * (quantity shape) is formatted as CASE-shape.csv would be, into
+ * /dev/null, so that its cost counts. */
+#ifdef FZ_MAX_WARNINGS
+static int shape_sink(const fz_shape_row *row, void *ctx) {
+  void **c = ctx;
+  return fz_shape_row_write(c[0], c[1], row);
+}
+#endif
+
+static int solve_case(const fz_case *c, const fz_registry *reg,
+                      const char *file, fz_run_result *res, fz_error *err) {
+#ifdef FZ_MAX_WARNINGS
+  static FILE *null;
+  void *ctx[2];
+  fz_model *m = fz_case_build(c, reg, file, res, err);
+  int rc;
+  if (!m)
+    return -1;
+  if (!null && !(null = fopen("/dev/null", "w")))
+    return fz_error_set(err, -1, "/dev/null: cannot open");
+  ctx[0] = null;
+  ctx[1] = res;
+  res->shape_fn = shape_sink;
+  res->shape_ctx = ctx;
+  rc = fz_case_solve(c, m, file, res, err);
+  fz_model_free(m);
+  return rc;
+#else
+  return fz_case_run(c, reg, file, res, err);
+#endif
+}
+
 static int cmd_solve(int argc, char **argv) {
   const int n = argc >= 2 ? atoi(argv[0]) : 0;
   fz_error err = {0};
@@ -874,7 +907,7 @@ static int cmd_solve(int argc, char **argv) {
       fz_run_result res;
       if (sc->cases[i].solver.kind != FZ_SOLVER_STATIC)
         continue;
-      if (fz_case_run(&sc->cases[i], reg, argv[1], &res, &err) < 0) {
+      if (solve_case(&sc->cases[i], reg, argv[1], &res, &err) < 0) {
         fprintf(stderr, "bench solve: %s\n", err.msg);
         free(t);
         return 1;

@@ -175,7 +175,7 @@ static void notch_stress(const char *plugin, const char *disc) {
            disc, plugin, plugin);
   run_yaml(&r, yaml);
   if (t) {
-    fz_discretization d;
+    fz_discretization d = {0};
     sscanf(disc, "{control_points: %d, degree: %d, quadrature: %d",
            &d.control_points, &d.degree, &d.quadrature);
     d.knots = FZ_KNOTS_GRADED;
