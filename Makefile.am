@@ -122,8 +122,9 @@ dist_scenario_DATA = \
 	share/scenarios/converged.yaml \
 	share/scenarios/design-notch.yaml
 dist_pkgdata_DATA = share/template/template.c
-# The README's picture (paper.yaml's fig4-icr-distance.png).
-EXTRA_DIST += share/doc/fig-icr-distance.png
+# The README's pictures (converged.yaml's fig4-icr-distance.png and
+# design-notch.yaml's fig-shape.png).
+EXTRA_DIST += share/doc/fig-icr-distance.png share/doc/fig-shape.png
 
 # ------------------------------------------------------------------ tests ---
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -377,6 +378,7 @@ tests_bench_bench_LDADD = $(TEST_LDADD)
 CLEANFILES += tests/bench/bench$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
 	tests/bench/process-time.sh tests/bench/size-scaling.sh \
+	tests/bench/quantity-cost.sh \
 	tests/bench/README.md tests/bench/RESULTS.md
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
@@ -403,3 +405,10 @@ bench-size: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/size-scaling.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench-size
+# What stress and shape add to a torque-only converged.yaml, about a minute.
+bench-quantities: tests/bench/bench$(EXEEXT) $(plugin_LTLIBRARIES)
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	BENCH='$(abs_top_builddir)/tests/bench/bench$(EXEEXT)' \
+	  $(SHELL) $(srcdir)/tests/bench/quantity-cost.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-quantities

@@ -138,13 +138,23 @@ static int emit_shape(collect *c, const fz_path_point *pt) {
   const fz_model *m = c->env.model;
   const int n = c->c->output.shape_points;
   fz_shape_row row;
+  fz_spline_state *sec = malloc((size_t)n * sizeof *sec);
+  double *at = malloc((size_t)n * sizeof *at);
+  int rc = 0;
   memset(&row, 0, sizeof row);
   row.theta_deg = pt->theta * (180.0 / M_PI);
-  for (int i = 0; i < fz_model_spline_count(m); ++i)
+  if (!sec || !at) {
+    free(sec);
+    free(at);
+    return -1;
+  }
+  for (int k = 0; k < n; ++k)
+    at[k] = (double)k / (n - 1);
+  for (int i = 0; rc == 0 && i < fz_model_spline_count(m); ++i) {
+    fz_model_spline_sections(m, pt->q, c->env.dynamic ? NULL : pt->lambda, i, n,
+                             at, sec);
     for (int k = 0; k < n; ++k) {
-      fz_spline_state st;
-      fz_model_spline_strain(m, pt->q, c->env.dynamic ? NULL : pt->lambda, i,
-                             (double)k / (n - 1), &st);
+      const fz_spline_state st = sec[k];
       row.beam = i;
       row.s0 = st.s0;
       row.x = st.x[0];
@@ -154,9 +164,16 @@ static int emit_shape(collect *c, const fz_path_point *pt) {
       row.stress_bottom = st.stress_bottom;
       memcpy(row.top, st.top, sizeof row.top);
       memcpy(row.bottom, st.bottom, sizeof row.bottom);
-      if (r->shape_fn(&row, r->shape_ctx) != 0)
-        return -1;
+      if (r->shape_fn(&row, r->shape_ctx) != 0) {
+        rc = -1;
+        break;
+      }
     }
+  }
+  free(sec);
+  free(at);
+  if (rc < 0)
+    return -1;
   for (int body = 0; body < 2; ++body) {
     double seg[2][2];
     if (fz_model_body_outline(m, pt->q, body, seg) < 0)

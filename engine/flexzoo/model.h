@@ -128,6 +128,12 @@ void fz_model_spline_strain(const fz_model *m, const double *q,
                             const double *lambda, int i, double at,
                             fz_spline_state *out);
 
+/** The same at @p n fractions @p at[k] into @p out[k], the constraint
+ * forces computed once (a shape's points). */
+void fz_model_spline_sections(const fz_model *m, const double *q,
+                              const double *lambda, int i, int n,
+                              const double *at, fz_spline_state *out);
+
 /**
  * The outline of body @p body (0 fixed, 1 driven) at state @p q, for
  * pictures: the segment through the points where beams are clamped to it

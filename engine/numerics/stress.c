@@ -377,18 +377,16 @@ const char *fz_model_spline_label(const fz_model *m, int i) {
   return m->beams[i].label;
 }
 
-void fz_model_spline_strain(const fz_model *m, const double *q,
-                            const double *lambda, int i, double at,
-                            fz_spline_state *out) {
+/* The section at fraction @p at, the constraint forces @p L given (or
+ * NULL: the spline's own curvature). */
+static void section(const fz_model *m, const double *q, const loads *L, int i,
+                    double at, fz_spline_state *out) {
   const fz_beam *bm = &m->beams[i];
   const double u = fz_beam_u_of_fraction(bm, at);
   fz_beam_strain s;
-  fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, lambda == NULL, &s);
-  if (lambda) {
-    loads L;
-    spline_loads(m, q, lambda, i, &L);
-    recover(bm, &L, &s, u, at >= 1.0);
-  }
+  fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, L == NULL, &s);
+  if (L)
+    recover(bm, L, &s, u, at >= 1.0);
   out->s0 = s.s0;
   out->eps = s.eps;
   out->kappa = s.kappa;
@@ -400,6 +398,22 @@ void fz_model_spline_strain(const fz_model *m, const double *q,
   }
   out->stress_top = fz_model_E(m) * (s.eps - 0.5 * s.kappa * s.t);
   out->stress_bottom = fz_model_E(m) * (s.eps + 0.5 * s.kappa * s.t);
+}
+
+void fz_model_spline_strain(const fz_model *m, const double *q,
+                            const double *lambda, int i, double at,
+                            fz_spline_state *out) {
+  fz_model_spline_sections(m, q, lambda, i, 1, &at, out);
+}
+
+void fz_model_spline_sections(const fz_model *m, const double *q,
+                              const double *lambda, int i, int n,
+                              const double *at, fz_spline_state *out) {
+  loads L;
+  if (lambda)
+    spline_loads(m, q, lambda, i, &L); /* once for all the sections */
+  for (int k = 0; k < n; ++k)
+    section(m, q, lambda ? &L : NULL, i, at[k], &out[k]);
 }
 
 int fz_model_body_outline(const fz_model *m, const double *q, int body,
