@@ -564,11 +564,28 @@ static int write_manifest(fz_outdir *d, const fz_manifest_info *info,
   return 0;
 }
 
+/* Where case's model puts the bodies and the pivot, for the figures. */
+static void model_geometry(const fz_model *m, fz_plot_geometry *g) {
+  double *q = malloc(fz_model_ndof(m) * sizeof *q);
+  g->known = 0;
+  if (!q)
+    return;
+  fz_model_reference_state(m, q);
+  if (fz_model_body_outline(m, q, 0, g->edge[0]) == 0 &&
+      fz_model_body_outline(m, q, 1, g->edge[1]) == 0) {
+    fz_model_pivot(m, g->pivot);
+    fz_model_frame_origin(m, q, g->origin);
+    g->known = 1;
+  }
+  free(q);
+}
+
 static int cmd_run(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
   fz_outdir *d;
   built_cases b = {0};
+  fz_plot_geometry *geo = NULL;
   fz_process_times proc;
   fz_manifest_info info;
   fz_error derr = {0};
@@ -607,6 +624,8 @@ static int cmd_run(const options *o) {
       break;
     }
   catch_signals(d);
+  /* The figures' geometry, from each model (NULL: the paper's). */
+  geo = calloc((size_t)s->ncases, sizeof *geo);
   memset(&info, 0, sizeof info);
   info.scenario = o->args[0];
   info.scenario_sha256 =
@@ -681,6 +700,8 @@ static int cmd_run(const options *o) {
     }
     write_manifest(d, &info, 0);
     /* Done with this case: its memory goes before the next one runs. */
+    if (b.models[i] && geo)
+      model_geometry(b.models[i], &geo[i]);
     fz_model_free(b.models[i]);
     b.models[i] = NULL;
     fz_run_result_clear(res);
@@ -693,7 +714,7 @@ static int cmd_run(const options *o) {
      * installed since, or another version). */
     const char *env = getenv("FLEXZOO_GNUPLOT");
     const char *gnuplot = env && *env ? env : FZ_GNUPLOT;
-    const int n = fz_plot_write_scripts(s, d, &err);
+    const int n = fz_plot_write_scripts(s, geo, d, &err);
     if (n < 0 || (n > 0 && gnuplot[0] &&
                   fz_plot_render(d, gnuplot, &signal_child, &err) < 0)) {
       fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
@@ -740,6 +761,7 @@ static int cmd_run(const options *o) {
   if (write_manifest(d, &info, 1) < 0)
     rc = EXIT_FAIL;
   catch_signals(NULL);
+  free(geo);
   fz_outdir_close(d);
   fz_scenario_free(s);
   fz_registry_free(r);

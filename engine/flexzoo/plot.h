@@ -49,6 +49,17 @@ size_t fz_plot_figure_count(void);
  */
 const char *fz_plot_figure_name(size_t i);
 
+/** Where a case's model puts things, for the figures (mm, fixed frame, at
+ * the reference state): the bodies' edges, the ideal pivot, the body-2
+ * frame origin. */
+typedef struct fz_plot_geometry {
+  int known;            /**< 0: the paper's set-up (gap 100 mm at x = 100) */
+  double edge[2][2][2]; /**< edge[body][end]: the segments of
+                             fz_model_body_outline() */
+  double pivot[2];
+  double origin[2];
+} fz_plot_geometry;
+
 /**
  * Write the gnuplot scripts of scenario @p s into `DIR/plots/` of the output
  * directory @p d (created if needed; refused if it is a link), each written
@@ -57,10 +68,14 @@ const char *fz_plot_figure_name(size_t i);
  * data, and the script of a figure this run cannot draw. The CSV files
  * themselves are not touched (write them first).
  *
+ * @p geo (NULL, or one per case) places the bodies and the pivot in the
+ * figures; the first plotted case's is used.
+ *
  * @return the number of scripts written (0 if no plotted case has anything
  *         to draw), or <0 with @p err set.
  */
-int fz_plot_write_scripts(const fz_scenario *s, fz_outdir *d, fz_error *err);
+int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
+                          fz_outdir *d, fz_error *err);
 
 /**
  * Run @p gnuplot (a path, or a name looked up on PATH) on every known

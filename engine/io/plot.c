@@ -35,6 +35,7 @@
 typedef struct plotted {
   const fz_case *c;
   int lt;
+  const fz_plot_geometry *g; /* where its model puts things */
 } plotted;
 
 typedef struct figure {
@@ -68,17 +69,35 @@ static void next_element(FILE *f, int *first) {
 
 /* --------------------------------------------------------- the figures --- */
 
-/* Paper's set-up (plugins/single_beam.h, plugins/cross.h): gap of 100 mm
- * centred on the ideal pivot (100, 0), body-2 frame origin at (200, 0). */
-static void geometry_vars(FILE *f) {
-  fputs("# Geometry of the paper's set-up: the bodies' edges are 100 mm "
-        "apart, centred\n"
-        "# on the ideal pivot (100, 0). Edit these for another gap.\n"
-        "edge1 = 50.0     # mm, edge of the fixed body 1\n"
-        "edge2 = 150.0    # mm, edge of body 2 at the start\n"
-        "pivot_x = 100.0  # mm, ideal pivot\n"
-        "pivot_y = 0.0\n\n",
+/* The paper's set-up, for a case whose geometry is not given
+ * (plugins/single_beam.h, plugins/cross.h). */
+static fz_plot_geometry paper_geometry(void) {
+  const fz_plot_geometry g = {
+      1,
+      {{{50.0, -25.0}, {50.0, 25.0}}, {{150.0, -25.0}, {150.0, 25.0}}},
+      {100.0, 0.0},
+      {200.0, 0.0}};
+  return g;
+}
+
+/* The first case's geometry as the script's variables. */
+static void geometry_vars(FILE *f, const plotted *p) {
+  const fz_plot_geometry *g = p[0].g;
+  /* The x of each body's edge: its mean (the edges of the seed hinges are
+   * vertical). */
+  const double e1 = 0.5 * (g->edge[0][0][0] + g->edge[0][1][0]),
+               e2 = 0.5 * (g->edge[1][0][0] + g->edge[1][1][0]);
+  fputs("# Geometry of the model at the start (the first case's): the "
+        "bodies' edges,\n"
+        "# where its beams are clamped, and the ideal pivot.\n",
         f);
+  fprintf(f,
+          "edge1 = %.10g     # mm, edge of the fixed body 1 (x)\n"
+          "edge2 = %.10g     # mm, edge of body 2 at the start (x)\n"
+          "pivot_x = %.10g  # mm, ideal pivot\n"
+          "pivot_y = %.10g\n"
+          "gap = edge2 - edge1\n\n",
+          e1, e2, g->pivot[0], g->pivot[1]);
 }
 
 /* The moving centrode is drawn with body 2 in its first-row position, as in
@@ -114,14 +133,14 @@ static void centrode_transforms(FILE *f, const plotted *p, size_t n) {
             p[i].c->name, k, k, k, k, k, k, k);
   }
   if (c2_only) {
-    fputs("# Cases without the fixed centrode: body-2 frame origin at the "
-          "start (paper:\n"
-          "# (200, 0), with the rotation starting at 0 deg).\n",
+    fputs("# Cases without the fixed centrode: body-2 frame origin where the "
+          "model\n"
+          "# puts it at the start, with the rotation starting at 0 deg.\n",
           f);
     for (size_t i = 0; i < n; ++i)
       if (has(&p[i], FZ_Q_MOVING_CENTRODE) && !has(&p[i], FZ_Q_FIXED_CENTRODE))
-        fprintf(f, "th_%d = 0.0; ox_%d = 200.0; oy_%d = 0.0\n", p[i].lt,
-                p[i].lt, p[i].lt);
+        fprintf(f, "th_%d = 0.0; ox_%d = %.10g; oy_%d = %.10g\n", p[i].lt,
+                p[i].lt, p[i].g->origin[0], p[i].lt, p[i].g->origin[1]);
   }
   fputc('\n', f);
 }
@@ -174,7 +193,7 @@ static void centrode_plot(FILE *f, const plotted *p, size_t n) {
 static void fig3_overall(FILE *f, const figure *fig, const plotted *p,
                          size_t n) {
   (void)fig;
-  geometry_vars(f);
+  geometry_vars(f, p);
   centrode_transforms(f, p, n);
   fputs("set title \"Fixed (solid) and moving (dashed) centrodes, overall "
         "view\"\n"
@@ -183,16 +202,16 @@ static void fig3_overall(FILE *f, const figure *fig, const plotted *p,
         "set size ratio -1\n"
         "# The bodies' edges in view; widen if a centrode leaves the "
         "picture.\n"
-        "set xrange [*<edge1 - 30 : edge2 + 30<*]\n"
-        "set yrange [*<-60 : 60<*]\n"
+        "set xrange [*<edge1 - 0.3*gap : edge2 + 0.3*gap<*]\n"
+        "set yrange [*<pivot_y - 0.6*gap : pivot_y + 0.6*gap<*]\n"
         "set object 1 rectangle from graph 0, graph 0 to first edge1, graph 1 "
         "\\\n"
         "    fillcolor rgb \"#e4e4e4\" fillstyle solid 1.0 noborder behind\n"
         "set object 2 rectangle from first edge2, graph 0 to graph 1, graph 1 "
         "\\\n"
         "    fillcolor rgb \"#e4e4e4\" fillstyle solid 1.0 noborder behind\n"
-        "set label 1 \"body 1\" at first edge1 - 15, graph 0.95 center\n"
-        "set label 2 \"body 2\" at first edge2 + 15, graph 0.95 center\n"
+        "set label 1 \"body 1\" at first edge1 - 0.15*gap, graph 0.95 center\n"
+        "set label 2 \"body 2\" at first edge2 + 0.15*gap, graph 0.95 center\n"
         "set arrow 1 from first pivot_x, graph 0 to first pivot_x, graph 1 "
         "nohead dt 3 lc rgb \"gray50\"\n\n",
         f);
@@ -202,7 +221,7 @@ static void fig3_overall(FILE *f, const figure *fig, const plotted *p,
 static void fig3_detail(FILE *f, const figure *fig, const plotted *p,
                         size_t n) {
   (void)fig;
-  geometry_vars(f);
+  geometry_vars(f, p);
   centrode_transforms(f, p, n);
   fputs("set title \"Fixed (solid) and moving (dashed) centrodes, detail\"\n"
         "set xlabel \"x (mm)\"\n"
@@ -235,11 +254,13 @@ static void versus_theta(FILE *f, const plotted *p, size_t n, unsigned q) {
 
 static void fig4_icr(FILE *f, const figure *fig, const plotted *p, size_t n) {
   (void)fig;
-  fputs("set title \"Distance of the instantaneous centre of rotation from "
-        "the ideal pivot (100, 0)\"\n"
-        "set xlabel \"relative rotation θ (deg)\"\n"
-        "set ylabel \"Δ = |c_1 − (100, 0)| (mm)\"\n\n",
-        f);
+  fprintf(f,
+          "set title \"Distance of the instantaneous centre of rotation from "
+          "the ideal pivot (%.6g, %.6g)\"\n"
+          "set xlabel \"relative rotation θ (deg)\"\n"
+          "set ylabel \"Δ = |c_1 − (%.6g, %.6g)| (mm)\"\n\n",
+          p[0].g->pivot[0], p[0].g->pivot[1], p[0].g->pivot[0],
+          p[0].g->pivot[1]);
   versus_theta(f, p, n, FZ_Q_ICR_DISTANCE);
 }
 
@@ -267,7 +288,7 @@ static void fig6_circles(FILE *f, const figure *fig, const plotted *p,
       else if (p[i].c->drive.from_deg != start)
         same_start = 0;
     }
-  geometry_vars(f);
+  geometry_vars(f, p);
   fputs("# Centre and radius of each inflection circle, from the first "
         "data row.\n",
         f);
@@ -504,9 +525,10 @@ static const figure figures[] = {
     {"fig3-centrodes",
      "# Paper Fig. 3 (above): fixed centrodes c1 (solid) and moving "
      "centrodes c2\n"
-     "# (dashed) of every case, overall view with the bodies' edges at\n"
-     "# x = 50 and x = 150 mm; the moving centrode is drawn with body 2 in "
-     "its\n"
+     "# (dashed) of every case, overall view with the bodies' edges (the "
+     "paper's\n"
+     "# at x = 50 and x = 150 mm); the moving centrode is drawn with body 2 "
+     "in its\n"
      "# initial position.\n",
      900, 560, 0, fig3_overall},
     {"fig3-centrodes-detail",
@@ -515,7 +537,7 @@ static const figure figures[] = {
      "# (dashed) of every case, zoomed on the centrodes, equal scales.\n",
      750, 800, 0, fig3_detail},
     {"fig4-icr-distance",
-     "# Paper Fig. 4: distance Δ = |c1 − (100, 0)| of the instantaneous "
+     "# Paper Fig. 4: distance Δ = |c1 − pivot| of the instantaneous "
      "centre of\n"
      "# rotation from the ideal pivot, versus the rotation θ.\n",
      900, 600, 0, fig4_icr},
@@ -669,7 +691,9 @@ static void figure_file(char *buf, size_t size, const char *name,
   snprintf(buf, size, FZ_PLOT_SUBDIR "/%s.%s", name, ext);
 }
 
-int fz_plot_write_scripts(const fz_scenario *s, fz_outdir *d, fz_error *err) {
+int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
+                          fz_outdir *d, fz_error *err) {
+  const fz_plot_geometry paper = paper_geometry();
   char file[256];
   plotted *p;
   size_t n = 0;
@@ -686,6 +710,7 @@ int fz_plot_write_scripts(const fz_scenario *s, fz_outdir *d, fz_error *err) {
     if (c->output.plots && (c->output.formats & FZ_FMT_CSV)) {
       p[n].c = c;
       p[n].lt = (int)n + 1;
+      p[n].g = geo && geo[i].known ? &geo[i] : &paper;
       ++n;
     }
   }

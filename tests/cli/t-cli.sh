@@ -48,7 +48,7 @@ at() {
 # scene NAME: write $tmp/NAME.yaml from stdin.
 scene() { cat >"$tmp/$1.yaml"; }
 
-echo "1..46"
+echo "1..51"
 
 # ---------------------------------------------------------------- usage ---
 fz help --help
@@ -492,6 +492,45 @@ ok $? "a write that fails: exit 1, 'writing FILE: reason' with errno's text (exi
 diag "$tmp/big.err"
 ! grep -q "not computed" "$tmp/big.err"
 ok $? "a write that fails is not reported as a quantity not computed"
+
+# ------------------------------------------------- stress and the shape ---
+# A leaf of another gap: the figures place the bodies where the model does,
+# CASE-shape.csv has every beam point and both bodies' edges at every shape
+# angle, and the allowable rotation stops the path: 2 L sy / (E t) = 0.2 rad
+# = 11.459 deg for L = 10 mm, t = 0.5 mm, E = 20000 MPa and sy = 200 MPa
+# over a safety factor of 2 (graded knots: uniform ones lock, 1 % here).
+scene design <<'EOF'
+flexzoo: 1
+cases:
+  - name: short
+    hinge: {plugin: leaf, params: {gap: 10, thickness: 0.5}}
+    material: {yield_strength: 200, safety_factor: 2}
+    discretization: {control_points: 16, degree: 5, quadrature: 4, knots: graded}
+    drive: {to: 20}
+    output: {every: 1, quantities: [torque, fixed_centrode, stress, shape],
+             shape_every: 2, shape_points: 11, stop_at_yield: true}
+EOF
+fz design run "$tmp/design.yaml" -o "$tmp/design"
+[ $rc -eq 0 ] && [ ! -s "$tmp/design.err" ]
+ok $? "run a design scene (stress, shape, stop at yield): exit 0, silent (exit $rc)"
+diag "$tmp/design.err"
+j=$tmp/design/short.json
+grep -E '"allowable_rotation_deg": 11\.459155[0-9]*,' "$j" >/dev/null &&
+  [ "$(tail -n 1 "$tmp/design/short.csv" | cut -d, -f1)" = "$(sed -n 's/.*"allowable_rotation_deg": \([0-9.e+-]*\),.*/\1/p' "$j")" ]
+ok $? "allowable_rotation_deg 11.459155 (0.2 rad) in CASE.json and the last CSV row there"
+grep -o '"allowable_rotation_deg": [^,]*' "$j" | sed 's/^/# /'
+sh=$tmp/design/short-shape.csv
+[ "$(sed -n 1p "$sh")" = "theta_deg,beam,s0_mm,x_mm,y_mm,thickness_mm,stress_top_MPa,stress_bottom_MPa,xtop_mm,ytop_mm,xbottom_mm,ybottom_mm" ] &&
+  $AWK -F, 'NR > 1 { n[$1]++; if ($2 == "beam") b[$1]++; if ($2 ~ /^body[12]$/) e[$1]++ }
+    END { k = 0; for (t in n) { ++k; if (b[t] != 11 || e[t] != 4) bad = 1 }
+          exit (bad || k != 7) }' "$sh"
+ok $? "CASE-shape.csv: its header, 11 points and 2 x 2 body-edge points at 0, 2, ..., 10 deg and the stop"
+cut -d, -f1 "$sh" | uniq | sed 's/^/# /'
+grep -q '^edge1 = 95 ' "$tmp/design/plots/fig3-centrodes.gp" &&
+  grep -q '^edge2 = 105 ' "$tmp/design/plots/fig3-centrodes.gp"
+ok $? "the figures take the bodies' edges from the model (x = 95 and 105 mm), not the paper's"
+[ -s "$tmp/design/plots/fig-shape.gp" ] && grep -q 'short-shape.csv' "$tmp/design/plots/fig-shape.gp"
+ok $? "fig-shape.gp is written and reads short-shape.csv"
 
 # ------------------------------------------------------------- the paper ---
 fz paper run "$scenarios/paper.yaml" -o "$tmp/paper"
