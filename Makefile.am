@@ -46,6 +46,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/numerics/modal.c \
 	engine/numerics/invariants.c \
 	engine/numerics/stress.c \
+	engine/numerics/loads.c \
 	engine/io/scenario.c \
 	engine/io/output.c \
 	engine/io/numfmt.c engine/io/numfmt.h \
@@ -186,6 +187,10 @@ check_PROGRAMS += tests/exact/t-strength
 tests_exact_t_strength_SOURCES = tests/exact/t-strength.c tests/exact.c tests/exact.h
 tests_exact_t_strength_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-strength
+# Loads on body 2 against exact solutions.
+check_PROGRAMS += tests/exact/t-loads
+tests_exact_t_loads_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-loads
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).

@@ -378,6 +378,11 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   w0 = fz_walltime();
   m = fz_model_new(pe->type, res->params, &c->material, c->depth, &c->disc,
                    err);
+  if (m && c->nloads > 0 &&
+      fz_model_set_loads(m, c->loads, c->nloads, err) < 0) {
+    fz_model_free(m);
+    m = NULL;
+  }
   /* Mass matrices exist only where they are needed. */
   if (m &&
       (c->solver.kind == FZ_SOLVER_DYNAMIC ||

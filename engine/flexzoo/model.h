@@ -122,6 +122,19 @@ typedef struct fz_spline_state {
   double stress_top, stress_bottom; /**< E (eps -/+ kappa t/2), MPa */
 } fz_spline_state;
 
+/**
+ * External loads on body 2 (DESIGN.md 6.1), replacing any before; each is
+ * scaled by the model's load factor (0 after fz_model_new). Returns 0, or
+ * < 0 with @p err (too many, not finite).
+ */
+int fz_model_set_loads(fz_model *m, const fz_load *loads, int n,
+                       fz_error *err);
+/** The factor the loads are multiplied by. */
+void fz_model_set_load_factor(fz_model *m, double lf);
+double fz_model_load_factor(const fz_model *m);
+/** Number of loads set. */
+int fz_model_load_count(const fz_model *m);
+
 /** The section of spline @p i at reference arc-length fraction @p at
  * (@p lambda: as for fz_model_strain_peak). */
 void fz_model_spline_strain(const fz_model *m, const double *q,

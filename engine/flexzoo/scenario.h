@@ -76,6 +76,9 @@ typedef struct fz_case {
   fz_mark hinge_mark;       /**< hinge.params (or hinge), for build errors */
   fz_body2 body2;           /**< body 2 (dynamic mode, frequencies) */
   fz_mark solver_kind_mark; /**< where solver.kind was set (line 0: default) */
+  fz_load loads[FZ_MAX_LOADS]; /**< constant loads on body 2 (DESIGN.md 6.1) */
+  int nloads;
+  fz_mark loads_mark; /**< the loads list (line 0: none given) */
 } fz_case;
 
 /** A parsed scenario file. */

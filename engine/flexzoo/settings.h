@@ -47,12 +47,38 @@ typedef struct fz_discretization {
 /** Drive profiles. */
 enum fz_profile { FZ_PROFILE_RAMP = 0, FZ_PROFILE_SMOOTH = 1 };
 
-/** Prescribed rotation of body 2. */
+/** What the path walks (DESIGN.md 6.1). */
+enum fz_drive_kind {
+  FZ_DRIVE_ROTATION = 0, /**< body-2 angle prescribed, translation free (the
+                              paper); loads applied first, then held */
+  FZ_DRIVE_LOAD = 1      /**< body 2 free in x, y, theta; the loads scaled by a
+                              load factor walking from .. to */
+};
+
+/** Prescribed rotation of body 2, or the load factor's walk. */
 typedef struct fz_drive {
-  double from_deg, to_deg; /**< deg, from != to */
+  double from_deg, to_deg; /**< deg, from != to (kind load: load factors) */
   double duration;         /**< s, > 0 (dynamic mode) */
   int profile;             /**< enum fz_profile */
+  int kind;                /**< enum fz_drive_kind */
 } fz_drive;
+
+/** Kinds of loads on body 2. */
+enum fz_load_kind { FZ_LOAD_FORCE = 0, FZ_LOAD_MOMENT = 1 };
+
+/** Most loads on body 2. */
+#define FZ_MAX_LOADS 16
+
+/** A constant external load on body 2 (DESIGN.md 6.1). */
+typedef struct fz_load {
+  int kind;        /**< enum fz_load_kind */
+  double force[2]; /**< N, (Fx, Fy): in the fixed frame, or for a follower
+                        the body-2 frame (= the fixed one in the reference) */
+  double moment;   /**< N mm, counter-clockwise positive */
+  int at_given;    /**< 0: at the body-2 reference point */
+  double at[2];    /**< mm, the body-2 point, in the reference configuration */
+  int follower;    /**< 1: turns with body 2 (frame: body); 0: dead (fixed) */
+} fz_load;
 
 /** Solver kinds. */
 enum fz_solver_kind { FZ_SOLVER_STATIC = 0, FZ_SOLVER_DYNAMIC = 1 };

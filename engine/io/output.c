@@ -138,7 +138,7 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
       "\"time_step_s\": %.15g, \"rho_inf\": %.15g},\n"
       "    \"body2\": {\"width_mm\": %.15g, \"height_mm\": %.15g, "
       "\"mass_t\": %.15g, \"inertia_t_mm2\": %.15g},\n"
-      "    \"output\": {\"every_deg\": %.15g}},\n",
+      "    \"output\": {\"every_deg\": %.15g},\n",
       c->material.E, c->material.nu, c->material.density,
       c->material.yield_strength, c->material.safety_factor, c->depth,
       c->disc.control_points, c->disc.degree, c->disc.quadrature,
@@ -150,6 +150,34 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
       c->solver.tolerance, c->solver.max_iterations, c->solver.max_step_deg,
       c->solver.time_step, c->solver.rho_inf, c->body2.width, c->body2.height,
       c->body2.mass, c->body2.inertia, c->output.every_deg);
+  /* The loads on body 2, as given (the reference point when no point). */
+  fputs("    \"loads\": [", f);
+  for (int i = 0; i < c->nloads; ++i) {
+    const fz_load *l = &c->loads[i];
+    fputs(i ? ", " : "", f);
+    if (l->kind == FZ_LOAD_MOMENT) {
+      fputs("{\"moment_Nmm\": ", f);
+      fz_json_number(f, l->moment);
+      fputc('}', f);
+      continue;
+    }
+    fputs("{\"force_N\": [", f);
+    fz_json_number(f, l->force[0]);
+    fputs(", ", f);
+    fz_json_number(f, l->force[1]);
+    fputs("], \"at_mm\": ", f);
+    if (l->at_given) {
+      fputc('[', f);
+      fz_json_number(f, l->at[0]);
+      fputs(", ", f);
+      fz_json_number(f, l->at[1]);
+      fputc(']', f);
+    } else {
+      fputs("\"reference point\"", f);
+    }
+    fprintf(f, ", \"frame\": \"%s\"}", l->follower ? "body" : "fixed");
+  }
+  fputs("]},\n", f);
   fputs("  \"computed\": {\"quantities\": [", f);
   first = 1;
   for (k = 0; k < fz_quantity_count(); ++k)

@@ -697,11 +697,16 @@ static const sectdef sections[NSECT] = {
 
 static const char *const top_names[] = {"flexzoo", "defaults", "cases", NULL};
 static const char *const defaults_names[] = {
-    "material", "section", "discretization", "drive",
-    "solver",   "output",  "body2",          NULL};
+    "material", "section", "discretization", "drive", "solver",
+    "output",   "body2",   "loads",          NULL};
 static const char *const case_names[] = {
     "name",  "description", "hinge",  "material", "section", "discretization",
-    "drive", "solver",      "output", "body2",    NULL};
+    "drive", "solver",      "output", "body2",    "loads",   NULL};
+/* Index of "loads" in case_names. */
+enum { CASE_LOADS = 10 };
+static const char *const load_names[] = {"force", "moment", "at", "frame",
+                                         NULL};
+static const char *const frame_words[] = {"fixed", "body", NULL};
 static const char *const hinge_names[] = {"plugin", "params", NULL};
 
 /* Mapping walker state: duplicate detection for a fixed key set. */
@@ -911,6 +916,109 @@ static int section_index(const node *k) {
   return -1;
 }
 
+/* ------------------------------------------------------------ loads --- */
+
+/* A pair of numbers [a, b] (what: "loads[2].force"). */
+static int get_pair(ctx *c, const node *v, const char *what, const char *unit,
+                    double out[2]) {
+  char w2[128];
+  if (v->type != N_SEQ || v->nkid != 2)
+    return fail(
+        c, v->mark, "%s must be a pair of numbers [x, y] (%s), not %s", what,
+        unit, v->type == N_SEQ ? "a sequence of another length" : type_name(v));
+  for (int k = 0; k < 2; ++k) {
+    snprintf(w2, sizeof w2, "%s[%d]", what, k);
+    if (get_number(c, v->kid[k], w2, &out[k], 0) < 0)
+      return -1;
+  }
+  return 0;
+}
+
+/* loads: a sequence of {force: [Fx, Fy], at: [x, y], frame: fixed|body} or
+ * {moment: M} (DESIGN.md 6.1); it replaces the defaults' list whole. */
+static int load_loads(ctx *c, const node *v, fz_case *cs) {
+  char what[64];
+  cs->nloads = 0;
+  cs->loads_mark = v->mark;
+  if (is_null(v))
+    return 0;
+  if (v->type != N_SEQ)
+    return fail(c, v->mark,
+                "loads must be a sequence such as [{force: [0, -10]}], not %s",
+                type_name(v));
+  if (v->nkid > FZ_MAX_LOADS)
+    return fail(c, v->kid[FZ_MAX_LOADS]->mark, "too many loads (at most %d)",
+                FZ_MAX_LOADS);
+  for (size_t i = 0; i < v->nkid; ++i) {
+    const node *it = v->kid[i];
+    const node *force = NULL, *moment = NULL, *at = NULL, *frame = NULL;
+    fz_load *l = &cs->loads[i];
+    seen sn;
+    snprintf(what, sizeof what, "loads[%zu]", i + 1);
+    if (it->type != N_MAP)
+      return fail(c, it->mark,
+                  "%s must be a mapping such as {force: [0, -10], at: [150, "
+                  "0]} or {moment: 50}, not %s",
+                  what, type_name(it));
+    memset(&sn, 0, sizeof sn);
+    for (size_t j = 0; j + 1 < it->nkid; j += 2) {
+      char where[80];
+      int k;
+      snprintf(where, sizeof where, "in %s", what);
+      if ((k = map_key(c, it->kid[j], load_names, where, &sn)) < 0)
+        return -1;
+      *(k == 0   ? &force
+        : k == 1 ? &moment
+        : k == 2 ? &at
+                 : &frame) = it->kid[j + 1];
+    }
+    memset(l, 0, sizeof *l);
+    if (!force == !moment)
+      return fail(c, it->mark,
+                  "%s needs exactly one of force (N, [Fx, Fy]) and moment "
+                  "(N mm)",
+                  what);
+    if (moment) {
+      char w2[96];
+      if (at || frame)
+        return fail(c, (at ? at : frame)->mark,
+                    "%s: a moment has no point or frame (it is the same on "
+                    "all of body 2)",
+                    what);
+      snprintf(w2, sizeof w2, "%s.moment", what);
+      l->kind = FZ_LOAD_MOMENT;
+      if (get_number(c, moment, w2, &l->moment, 0) < 0)
+        return -1;
+    } else {
+      char w2[96];
+      l->kind = FZ_LOAD_FORCE;
+      snprintf(w2, sizeof w2, "%s.force", what);
+      if (get_pair(c, force, w2, "N", l->force) < 0)
+        return -1;
+      if (at) {
+        snprintf(w2, sizeof w2, "%s.at", what);
+        if (get_pair(c, at, w2, "mm, in the reference configuration", l->at) <
+            0)
+          return -1;
+        l->at_given = 1;
+      }
+      if (frame) {
+        const keydef fk = {"frame", K_ENUM,       0,          R_NONE, 0,
+                           0,       "load frame", frame_words};
+        int w;
+        if (frame->type != N_SCALAR)
+          return fail(c, frame->mark, "%s.frame must be fixed or body, not %s",
+                      what, type_name(frame));
+        if ((w = find_word(frame, frame_words)) < 0)
+          return unknown_word(c, frame, &fk);
+        l->follower = w == 1;
+      }
+    }
+    ++cs->nloads;
+  }
+  return 0;
+}
+
 /* ------------------------------------------------------------ cases --- */
 
 static int check_case_name(ctx *c, const node *v, fz_case *cs) {
@@ -1095,6 +1203,9 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
       hinge = val;
       if (load_hinge(c, val, cs) < 0)
         return -1;
+    } else if (ki == CASE_LOADS) {
+      if (load_loads(c, val, cs) < 0)
+        return -1;
     } else {
       si = section_index(k);
       if (apply_section(c, si, val, cs, marks[si]) < 0)
@@ -1129,6 +1240,11 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                   "rows)",
                   cs->name, cs->output.shape_every_deg, cs->output.every_deg);
   }
+  if (cs->nloads > 0 && cs->solver.kind == FZ_SOLVER_DYNAMIC)
+    return fail(c, cs->loads_mark,
+                "case '%s': loads are applied by the quasi-static solver; "
+                "the dynamic one (solver.kind: dynamic) does not take them",
+                cs->name);
   if (cs->output.stop_at_yield && !(cs->material.yield_strength > 0.0))
     return fail(c, key_mark(c, marks, S_OUTPUT, K_STOP_AT_YIELD, cs),
                 "case '%s': output.stop_at_yield needs "
@@ -1166,6 +1282,11 @@ static int load_defaults(ctx *c, const node *v, fz_case *tmpl) {
                   Q(qb, k));
     if (map_key(c, k, defaults_names, "in defaults", &sn) < 0)
       return -1;
+    if (scalar_is(k, "loads")) {
+      if (load_loads(c, v->kid[i + 1], tmpl) < 0)
+        return -1;
+      continue;
+    }
     si = section_index(k);
     if (apply_section(c, si, v->kid[i + 1], tmpl, c->dmarks[si]) < 0)
       return -1;

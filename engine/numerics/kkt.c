@@ -24,6 +24,7 @@ struct fz_kkt {
   double *work;
   size_t *last0; /* last structural column of each (new) row */
   size_t *last;  /* the same during elimination (fill from pivoting) */
+  int sign;      /* of the determinant, from the last factorisation */
 };
 
 static inline double dmax(double a, double b) {
@@ -262,6 +263,10 @@ const fz_mat_ref *fz_kkt_matrix(fz_kkt *k) {
 size_t fz_kkt_bandwidth(const fz_kkt *k) {
   return k->b;
 }
+
+int fz_kkt_det_sign(const fz_kkt *k) {
+  return k->sign;
+}
 int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
   const size_t N = k->N, b = k->b, W = k->W;
   double *B = k->band, umin = HUGE_VAL, umax = 0.0;
@@ -306,6 +311,7 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
       row[j] *= di * k->scale[j];
   }
   memcpy(k->last, k->last0, N * sizeof *k->last);
+  k->sign = 1;
   for (size_t c = 0; c < N; ++c) {
     const size_t rlast = c + b < N ? c + b : N - 1;
     const size_t clast = c + 2 * b < N ? c + 2 * b : N - 1;
@@ -330,6 +336,10 @@ int fz_kkt_factor(fz_kkt *k, double *pivot_ratio) {
       k->last[p] = tl;
     }
     pv = B[BAND(k, c, c)];
+    /* det(P K Q) = det K for the symmetric ordering and the positive
+     * scaling; each row exchange and negative pivot flips the sign. */
+    if ((p != c) != (pv < 0.0))
+      k->sign = -k->sign;
     umin = fabs(pv) < umin ? fabs(pv) : umin;
     umax = dmax(umax, fabs(pv));
     if (pv == 0.0) {

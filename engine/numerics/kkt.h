@@ -35,6 +35,12 @@ size_t fz_kkt_bandwidth(const fz_kkt *k);
  * is singular to working precision (then *pivot_ratio says how nearly). */
 int fz_kkt_factor(fz_kkt *k, double *pivot_ratio);
 
+/* Sign of the determinant of the last factored matrix (+1 or -1). For a
+ * KKT matrix with nc independent constraint rows it is (-1)^(nc + m), m the
+ * number of negative eigenvalues of the stiffness reduced to the
+ * constraints' null space: a change along the path is a critical point. */
+int fz_kkt_det_sign(const fz_kkt *k);
+
 /* Solve K x = b in place (b becomes x). */
 void fz_kkt_solve(fz_kkt *k, double *b);
 

@@ -469,6 +469,7 @@ void fz_model_free(fz_model *m) {
   free(m->mass_i);
   free(m->mass_j);
   free(m->mass_v);
+  free(m->loads);
   free(m);
 }
 
@@ -649,6 +650,7 @@ void fz_model_kkt(const fz_model *m, const double *x, double theta, double *F,
   for (int k = 0; k < m->ncons; ++k)
     fz_constraint_eval(&m->cons[k], x, m->body_off, theta, lambda,
                        F ? F + m->ndof : NULL, &sink);
+  fz_loads_kkt(m, x, F, K);
   if (F) /* second block is -Phi */
     for (size_t r = 0; r < m->nc; ++r)
       F[m->ndof + r] = -F[m->ndof + r];
@@ -694,6 +696,7 @@ void fz_model_kkt_dir(const fz_model *m, const double *x, const double *v,
     for (int k = 0; k < m->ncons; ++k)
       fz_constraint_d2(&m->cons[k], x, m->body_off, lambda, v, v + m->ndof, d2,
                        d2 + m->ndof);
+  fz_loads_dir(m, x, v, d1, d2);
 }
 
 void fz_model_spline_point(const fz_model *m, const double *q, int i, double at,
@@ -1006,6 +1009,13 @@ static int kkt_pattern(const fz_model *m, size_t **rowptr_out,
         fz_constraint_eval(&m->cons[k], x, m->body_off, 0.3, x + n, NULL,
                            &sink);
     }
+    /* Body 2's own block, whole, under loads: their geometric stiffness
+     * couples its angle with its position (loads.c). (Only then: the
+     * entries change the ordering, and with it the rounding.) */
+    if (m->nloads > 0)
+      for (size_t a = 0; a < 3; ++a)
+        for (size_t c = 0; c < 3; ++c)
+          pair_add(&ps, m->body_off + a, m->body_off + c);
   }
   if (ps.failed)
     goto done;

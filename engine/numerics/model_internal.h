@@ -36,7 +36,32 @@ struct fz_model {
   size_t mass_nnz;
   size_t *mass_i, *mass_j;
   double *mass_v;
+  /* Loads on body 2 (loads.c), in solver units (divided by E * depth),
+   * scaled by the load factor. */
+  int nloads;
+  struct fz_model_load *loads;
+  double load_factor;
 };
+
+/* A load as the model holds it: force or moment over E * depth, its point
+ * in the body-2 frame. */
+typedef struct fz_model_load {
+  int kind; /* enum fz_load_kind */
+  double f[2], mom;
+  double r[2];
+  int follower;
+} fz_model_load;
+
+/* The loads' part of the equilibrium system at q (loads.c): F[0..ndof) +=
+ * -lf Q(q) (Q the generalised external forces), K += -lf dQ/dq (the
+ * geometric stiffness of the loads; not symmetric for followers), d1 +=
+ * that times v, d2 += -lf D2Q[v, v]; any output may be NULL. */
+void fz_loads_kkt(const fz_model *m, const double *q, double *F,
+                  const fz_mat_ref *K);
+void fz_loads_dir(const fz_model *m, const double *q, const double *v,
+                  double *d1, double *d2);
+/* dF/d(load factor) = -Q(q) into F[0..ndof) (overwritten; the rest 0). */
+void fz_loads_param(const fz_model *m, const double *q, double *F);
 
 /*
  * Residual and Jacobian of the equilibrium system in x = (q, lambda):

@@ -111,6 +111,7 @@ typedef struct walk {
   fz_path_event *ev; /* the event watched, or NULL */
   int watching;      /* on the output part of the path */
   double g_prev;     /* the event function at the last accepted point */
+  int sign0;         /* the KKT determinant's sign of a stable equilibrium */
 } walk;
 
 /* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
@@ -659,6 +660,115 @@ static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
   return fz_path_point_emit(&pt, fn, ctx, err);
 }
 
+/* ------------------------------------------------------------ preload --- */
+
+/* Load factor steps: the first, the smallest, and how many Newton
+ * iterations let the next step double. */
+#define PRELOAD_FIRST 0.25
+#define PRELOAD_MIN 1e-6
+#define PRELOAD_EASY 4
+/* Bisections locating a critical load factor (to 2^-50 of the step). */
+#define CRITICAL_BISECTIONS 50
+
+/* Newton at the load factor lf (drive angle theta) from x moved along the
+ * load tangent by lf - lf0; the factorisation of the last converged point
+ * is at hand. Returns a NEWTON_ status. */
+static int load_step(walk *w, double theta, double lf0, double lf, int *iters) {
+  fz_model *m = w->m;
+  fz_loads_param(m, w->x, w->rhs);
+  for (size_t i = 0; i < w->N; ++i)
+    w->rhs[i] = -w->rhs[i];
+  fz_kkt_solve(w->kkt, w->rhs); /* dx/dlf */
+  for (size_t i = 0; i < w->N; ++i)
+    w->x[i] += (lf - lf0) * w->rhs[i];
+  fz_model_set_load_factor(m, lf);
+  return newton(w, theta, iters);
+}
+
+/* The stability at x: the determinant's sign of a factorisation at x. */
+static int stable_sign(walk *w, double theta, int *sign) {
+  if (factor_at(w, theta, NULL))
+    return -1;
+  *sign = fz_kkt_det_sign(w->kkt);
+  return 0;
+}
+
+/* Apply the loads at the drive angle theta by continuation in the load
+ * factor, 0 -> 1 (DESIGN.md 6.1: not output points). A critical point on
+ * the way (the determinant of the KKT matrix changes sign: the loads
+ * buckle the hinge) is located by bisection and is an error naming the
+ * load factor. */
+static int apply_loads(walk *w, double theta, fz_error *err) {
+  fz_model *m = w->m;
+  double lf = 0.0, dl = PRELOAD_FIRST;
+  int sign0, sign;
+  fz_model_set_load_factor(m, 0.0);
+  if (stable_sign(w, theta, &sign0) < 0)
+    return fz_error_set(err, -1,
+                        "the KKT matrix is singular at theta = %.6g deg before "
+                        "the loads are applied (pivot ratio %.2g)",
+                        theta / DEG, w->pivot_ratio);
+  while (lf < 1.0) {
+    const double target = fmin(1.0, lf + dl);
+    int iters = 0, status;
+    memcpy(w->xsave, w->x, w->N * sizeof *w->x);
+    status = load_step(w, theta, lf, target, &iters);
+    if (status == NEWTON_OK && stable_sign(w, theta, &sign) == 0 &&
+        sign == sign0) {
+      lf = target;
+      if (iters <= PRELOAD_EASY)
+        dl *= 2.0;
+      continue;
+    }
+    if (status == NEWTON_OK) {
+      /* Past a critical point (or singular at it): bisect between the last
+       * stable factor and this one, each trial solved from the stable
+       * state. */
+      double lo = lf, hi = target;
+      for (int b = 0; b < CRITICAL_BISECTIONS; ++b) {
+        const double mid = 0.5 * (lo + hi);
+        int it2 = 0, s2 = 0;
+        memcpy(w->x, w->xsave, w->N * sizeof *w->x);
+        fz_model_set_load_factor(m, lo);
+        if (stable_sign(w, theta, &s2) < 0)
+          break;
+        if (load_step(w, theta, lo, mid, &it2) == NEWTON_OK &&
+            stable_sign(w, theta, &s2) == 0 && s2 == sign0) {
+          lo = mid;
+          memcpy(w->xsave, w->x, w->N * sizeof *w->x);
+        } else {
+          hi = mid;
+        }
+      }
+      return fz_error_set(
+          err, -1,
+          "the loads buckle the hinge before the drive starts: the "
+          "equilibrium at theta = %.6g deg becomes unstable at load factor "
+          "%.10g of the loads given (a bifurcation or limit point; the KKT "
+          "matrix's determinant changes sign there)",
+          theta / DEG, 0.5 * (lo + hi));
+    }
+    /* Newton failed: a shorter step from the last converged factor. */
+    memcpy(w->x, w->xsave, w->N * sizeof *w->x);
+    fz_model_set_load_factor(m, lf);
+    dl *= 0.25;
+    if (dl < PRELOAD_MIN || stable_sign(w, theta, &sign) < 0)
+      return fz_error_set(err, -1,
+                          "the loads cannot be applied at theta = %.6g deg: "
+                          "Newton fails beyond load factor %.6g (scaled "
+                          "residual %.2e): %s",
+                          theta / DEG, lf, residual(w, theta), cause(status));
+  }
+  /* The walk goes on from the loaded state: a fresh predictor. */
+  w->sign0 = sign0;
+  return restart_predictor(w, theta) < 0
+             ? fz_error_set(err, -1,
+                            "the KKT matrix is singular at theta = %.6g deg "
+                            "under the loads (pivot ratio %.2g)",
+                            theta / DEG, w->pivot_ratio)
+             : 0;
+}
+
 int fz_static_run(fz_model *m, const fz_solver_options *opt,
                   const fz_drive *drive, double every_deg, int order,
                   fz_path_fn fn, void *ctx, fz_solver_stats *stats,
@@ -720,7 +830,9 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
     goto done;
   }
 
-  /* The reference configuration is an equilibrium at theta = 0. */
+  /* The reference configuration is an equilibrium at theta = 0, unloaded
+   * (the loads come at the start angle). */
+  fz_model_set_load_factor(m, 0.0);
   memset(w.x, 0, w.N * sizeof *w.x);
   fz_model_reference_state(m, w.x);
   if (factor_at(&w, 0.0, NULL)) {
@@ -741,6 +853,9 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
 
   h = fmin(hmax, every);
   if (from != 0.0 && (rc = walk_to(&w, &theta, from, &h, hmax, err)) < 0)
+    goto done;
+  /* Loads first, at the start angle, then held while the drive turns. */
+  if (m->nloads > 0 && (rc = apply_loads(&w, theta, err)) < 0)
     goto done;
   /* The event is watched from the first output point on; reached there
    * already, it is there. */
