@@ -191,6 +191,10 @@ TESTS += tests/exact/t-strength
 check_PROGRAMS += tests/exact/t-loads
 tests_exact_t_loads_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-loads
+# The support stiffness against exact values and central differences.
+check_PROGRAMS += tests/exact/t-support
+tests_exact_t_support_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-support
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).

@@ -56,6 +56,25 @@ static void fill_inflection(const fz_path_point *pt, const fz_quantity_env *env,
   out[2] = inv.inflection_centre[1];
 }
 
+/* The nine entries, and the smallest eigenvalue of the symmetric part of
+ * the translational block (the weakest bearing direction, rotation held). */
+static void fill_support(const fz_path_point *pt, const fz_quantity_env *env,
+                         double *out) {
+  (void)env;
+  if (!pt->has_support) {
+    for (int k = 0; k < 10; ++k)
+      out[k] = NAN;
+    return;
+  }
+  for (int k = 0; k < 9; ++k)
+    out[k] = pt->support[k];
+  {
+    const double a = pt->support[0], d = pt->support[4],
+                 b = 0.5 * (pt->support[1] + pt->support[3]);
+    out[9] = 0.5 * (a + d) - hypot(0.5 * (a - d), b);
+  }
+}
+
 static void fill_reference_point(const fz_path_point *pt,
                                  const fz_quantity_env *env, double *out) {
   (void)env;
@@ -208,6 +227,24 @@ static const fz_quantity_info table[] = {
      NULL,
      0,
      "-shape.csv"},
+    {"support_stiffness",
+     FZ_Q_SUPPORT,
+     "tangent stiffness of body 2 at its reference point, fixed frame (rows "
+     "force x, force y, moment; columns x, y, theta): N/mm, N/rad, N, "
+     "N mm/rad; and the weakest bearing direction's, N/mm",
+     FZ_NEED_SUPPORT,
+     STATIC_ONLY,
+     "the support stiffness belongs to quasi-static equilibria; ask for it "
+     "with solver: {kind: static}",
+     0,
+     10,
+     {"kxx_N_per_mm", "kxy_N_per_mm", "kxt_N_per_rad", "kyx_N_per_mm",
+      "kyy_N_per_mm", "kyt_N_per_rad", "ktx_N", "kty_N", "ktt_Nmm_per_rad",
+      "support_min_N_per_mm"},
+     "",
+     fill_support,
+     0,
+     NULL},
 };
 #define NROWS (sizeof table / sizeof table[0])
 
@@ -255,11 +292,21 @@ unsigned fz_quantities_default(void) {
 
 int fz_quantities_order(unsigned mask) {
   int order = 0;
-  for (size_t i = 0; i < NROWS; ++i)
-    if ((mask & table[i].bit) && table[i].need <= FZ_NEED_SECOND &&
-        table[i].need > order)
-      order = table[i].need;
+  for (size_t i = 0; i < NROWS; ++i) {
+    /* The support stiffness solves with the path tangent: first order. */
+    const int need =
+        table[i].need == FZ_NEED_SUPPORT ? FZ_NEED_FIRST : table[i].need;
+    if ((mask & table[i].bit) && need <= FZ_NEED_SECOND && need > order)
+      order = need;
+  }
   return order;
+}
+
+int fz_quantities_need_support(unsigned mask) {
+  for (size_t i = 0; i < NROWS; ++i)
+    if ((mask & table[i].bit) && table[i].need == FZ_NEED_SUPPORT)
+      return 1;
+  return 0;
 }
 
 int fz_quantities_need_modes(unsigned mask) {

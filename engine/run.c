@@ -422,9 +422,11 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
 
 int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
                   fz_run_result *res, fz_error *err) {
-  const int flags = res->order | (fz_quantities_need_modes(c->output.quantities)
-                                      ? FZ_PATH_FREQUENCIES
-                                      : 0);
+  const int flags =
+      res->order |
+      (fz_quantities_need_modes(c->output.quantities) ? FZ_PATH_FREQUENCIES
+                                                      : 0) |
+      (fz_quantities_need_support(c->output.quantities) ? FZ_PATH_SUPPORT : 0);
   double t0, w0;
   collect col;
   int rc;

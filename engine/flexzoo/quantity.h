@@ -38,7 +38,8 @@ enum fz_quantity {
   FZ_Q_REFERENCE_POINT = 1u << 6, /**< refx_mm, refy_mm */
   FZ_Q_FREQUENCIES = 1u << 7,     /**< f1_Hz, f2_Hz, f3_Hz */
   FZ_Q_STRESS = 1u << 8,          /**< stress_max_MPa, strain_max, ... */
-  FZ_Q_SHAPE = 1u << 9            /**< CASE-shape.csv: the deformed hinge */
+  FZ_Q_SHAPE = 1u << 9,           /**< CASE-shape.csv: the deformed hinge */
+  FZ_Q_SUPPORT = 1u << 10         /**< kxx_N_per_mm .. ktt, support_min */
 };
 
 /** What a quantity needs from the solver at an output point. */
@@ -46,7 +47,9 @@ enum fz_quantity_need {
   FZ_NEED_STATE = 0,  /**< the converged state only */
   FZ_NEED_FIRST = 1,  /**< first path derivatives (z', T') */
   FZ_NEED_SECOND = 2, /**< second path derivatives (z'') */
-  FZ_NEED_MODES = 3   /**< mass matrices and a modal analysis */
+  FZ_NEED_MODES = 3,  /**< mass matrices and a modal analysis */
+  FZ_NEED_SUPPORT = 4 /**< the support stiffness: extra solves with the
+                           factored KKT matrix and the path tangent */
 };
 
 /** Most CSV columns of one quantity. */
@@ -104,6 +107,8 @@ unsigned fz_quantities_default(void);
 int fz_quantities_order(unsigned mask);
 /** 1 when a quantity of @p mask needs mass matrices and a modal analysis. */
 int fz_quantities_need_modes(unsigned mask);
+/** 1 when a quantity of @p mask needs the support stiffness. */
+int fz_quantities_need_support(unsigned mask);
 /** 1 when figure @p name draws a quantity of @p mask. */
 int fz_quantities_drawn_in(unsigned mask, const char *figure);
 

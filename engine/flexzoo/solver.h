@@ -39,6 +39,12 @@ typedef struct fz_path_point {
   double time;          /**< s (dynamic mode; the static solver leaves 0) */
   int nfreq;            /**< natural frequencies computed (0 or FZ_NFREQ) */
   double freq[3];       /**< lowest natural frequencies, Hz */
+  int has_support;      /**< support[] computed (FZ_PATH_SUPPORT) */
+  /** Tangent stiffness of body 2 at its reference point, fixed frame, the
+   * beams in equilibrium (condensed), the loads' geometric stiffness
+   * included: rows force x, force y, moment; columns x, y, theta (N/mm,
+   * N/rad, N, N mm/rad), row-major (DESIGN.md 6.2). */
+  double support[9];
 } fz_path_point;
 
 /** Number of natural frequencies reported. */
@@ -46,6 +52,10 @@ typedef struct fz_path_point {
 /** Add to the @p order argument of the solvers to get natural frequencies
  * at every output point (needs fz_model_set_mass). */
 #define FZ_PATH_FREQUENCIES 16
+/** Add to @p order to get the support stiffness at every output point
+ * (static solver; needs order >= 1: the path tangent is one of its
+ * solves). */
+#define FZ_PATH_SUPPORT 32
 
 /** Called at every output angle; a non-zero return stops the run. */
 typedef int (*fz_path_fn)(const fz_path_point *pt, void *ctx);

@@ -233,6 +233,18 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
     fz_json_number(f, res->stress_ratio_max);
     fputs(",\n", f);
   }
+  if (c->output.quantities & FZ_Q_SUPPORT) {
+    /* Follower loads are not conservative: their stiffness is not
+     * symmetric, and neither is the support's. */
+    int follower = 0;
+    for (int i = 0; i < c->nloads; ++i)
+      follower |= c->loads[i].kind == FZ_LOAD_FORCE && c->loads[i].follower;
+    fprintf(f,
+            "  \"support_stiffness\": {\"symmetric\": %s, \"rows\": "
+            "\"force x, force y, moment on body 2 at its reference point\", "
+            "\"columns\": \"its x, y, rotation\"},\n",
+            follower ? "false" : "true");
+  }
   fputs("  \"warnings\": [", f);
   for (int i = 0; i < res->nwarnings; ++i) {
     fputs(i ? ",\n    " : "\n    ", f);

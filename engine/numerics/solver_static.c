@@ -635,12 +635,78 @@ static int walk_to(walk *w, double *theta, double target, double *h,
 }
 
 /* Hand one output point to the callback; never a non-finite value. */
+/* The support stiffness at x (DESIGN.md 6.2) from the LU of derivatives()
+ * and the path tangent w->dtan: with S the stiffness condensed on body 2's
+ * coordinates b = (X, Y, phi), two solves K s = e_X, e_Y (rotation held by
+ * the drive) give the compliance C = S_bb^-1 of the translation and, in the
+ * drive's multiplier, S_phib C; the tangent (S (t_b, 1) = (0, 0, dT/dtheta))
+ * gives S_bphi = -S_bb t_b and S_phiphi = dT/dtheta - S_phib t_b. Then the
+ * change to the reference point u = (z, phi), z = (X, Y) + v with v =
+ * R(phi) r: K_u = T^T S T, dX = dz + (v_y, -v_x) dphi (the net force on
+ * body 2 is the drive's moment alone, so the map's curvature adds
+ * nothing). Scaled back by E * depth. */
+static void support(walk *w, double out[9]) {
+  const size_t b = w->m->body_off, dr = w->ndof + w->drive_row;
+  const int sweep =
+      w->factor_dist > STALE_UPDATE || w->last_ratio <= REFINE_RATIO;
+  double C[2][2], lam[2], Sbb[2][2], Sbp[2], Spb[2], Spp, S[3][3], T[3][3];
+  double *v = w->rhs, *r = w->Fp; /* free after derivatives() */
+  const double *t = w->dtan;
+  for (int j = 0; j < 2; ++j) {
+    memset(r, 0, w->N * sizeof *r);
+    r[b + (size_t)j] = 1.0;
+    memcpy(v, r, w->N * sizeof *v);
+    fz_kkt_solve(w->kkt, v);
+    if (sweep)
+      refine(w, v, r);
+    C[0][j] = v[b];
+    C[1][j] = v[b + 1];
+    lam[j] = v[dr];
+  }
+  {
+    const double det = C[0][0] * C[1][1] - C[0][1] * C[1][0];
+    Sbb[0][0] = C[1][1] / det;
+    Sbb[0][1] = -C[0][1] / det;
+    Sbb[1][0] = -C[1][0] / det;
+    Sbb[1][1] = C[0][0] / det;
+  }
+  for (int j = 0; j < 2; ++j) {
+    Spb[j] = lam[0] * Sbb[0][j] + lam[1] * Sbb[1][j];
+    Sbp[j] = -(Sbb[j][0] * t[b] + Sbb[j][1] * t[b + 1]);
+  }
+  Spp = t[dr] - (Spb[0] * t[b] + Spb[1] * t[b + 1]);
+  S[0][0] = Sbb[0][0], S[0][1] = Sbb[0][1], S[0][2] = Sbp[0];
+  S[1][0] = Sbb[1][0], S[1][1] = Sbb[1][1], S[1][2] = Sbp[1];
+  S[2][0] = Spb[0], S[2][1] = Spb[1], S[2][2] = Spp;
+  {
+    const fz_model *m = w->m;
+    const double phi = w->x[b + 2], c = cos(phi), sn = sin(phi);
+    const double vx = c * m->ref_body[0] - sn * m->ref_body[1],
+                 vy = sn * m->ref_body[0] + c * m->ref_body[1];
+    memset(T, 0, sizeof T);
+    T[0][0] = T[1][1] = T[2][2] = 1.0;
+    T[0][2] = vy;
+    T[1][2] = -vx;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double a = 0.0;
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l)
+            a += T[k][i] * S[k][l] * T[l][j];
+        out[3 * i + j] = m->stiff * a;
+      }
+  }
+}
+
 static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
                 fz_error *err) {
   fz_path_point pt;
   const double res = w->newton_res;
   const int want_freq = (order & FZ_PATH_FREQUENCIES) != 0;
+  const int want_support = (order & FZ_PATH_SUPPORT) != 0;
   order &= 3;
+  if (want_support && order < 1)
+    order = 1; /* the tangent is one of its solves */
   if (order >= 1 && derivatives(w, theta, order) < 0)
     return fz_error_set(err, -1,
                         "the KKT matrix is singular at theta = %.6g deg "
@@ -648,6 +714,10 @@ static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
                         "the equilibrium path",
                         theta / DEG, w->pivot_ratio);
   fill_point(w, theta, order, w->last_iters, res, &pt);
+  if (want_support) {
+    support(w, pt.support);
+    pt.has_support = 1;
+  }
   if (want_freq) {
     if (fz_modal_frequencies(w->m, w->x, FZ_NFREQ, pt.freq, err) < 0) {
       fz_error_prefix(err, "at theta = %.6g deg: ", theta / DEG);

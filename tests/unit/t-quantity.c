@@ -50,7 +50,7 @@ int main(void) {
       why = 0;
     if ((!q->fill && !q->file) || !q->doc)
       fills = 0;
-    if (q->need < FZ_NEED_STATE || q->need > FZ_NEED_MODES)
+    if (q->need < FZ_NEED_STATE || q->need > FZ_NEED_SUPPORT)
       fills = 0;
     /* Every figure the row names is one the plots write. */
     for (const char *p = q->figures; *p;) {
