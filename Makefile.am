@@ -195,6 +195,10 @@ TESTS += tests/exact/t-loads
 check_PROGRAMS += tests/exact/t-support
 tests_exact_t_support_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-support
+# Load-controlled paths: the end-loaded cantilever, buckling.
+check_PROGRAMS += tests/exact/t-loadpath
+tests_exact_t_loadpath_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-loadpath
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).

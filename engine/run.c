@@ -96,7 +96,9 @@ static void check_strain(collect *c, const fz_path_point *pt,
   const long rows = (long)(span / cs->output.every_deg) + 1;
   const long stride = rows / STRAIN_CHECKS > 1 ? rows / STRAIN_CHECKS : 1;
   const double theta = pt->theta * (180.0 / M_PI);
-  const int last = fabs(theta - cs->drive.to_deg) < 1e-9 * (1.0 + span);
+  /* The path's parameter: the drive angle, or the load factor. */
+  const double par = r->load_path ? pt->load_factor : theta;
+  const int last = fabs(par - cs->drive.to_deg) < 1e-9 * (1.0 + span);
   double strain, s0;
   int beam;
   if (!stress && (c->nstrain++ % stride) != 0 && !last)
@@ -195,7 +197,7 @@ static int emit_shape(collect *c, const fz_path_point *pt) {
 }
 
 /* Is @p theta_deg an angle of the shapes: from + k shape_every, or the
- * end? */
+ * end? (On a load path: the load factor.) */
 static int shape_angle(const fz_case *cs, double theta_deg) {
   const double k =
       (theta_deg - cs->drive.from_deg) / cs->output.shape_every_deg;
@@ -208,8 +210,10 @@ static int on_point(const fz_path_point *pt, void *ctx) {
   collect *c = ctx;
   fz_run_result *r = c->res;
   fz_sample *s;
-  if (r->dynamic && pt->order < r->order) {
-    ++r->omitted; /* body 2 at rest: the invariants need a drive rate */
+  if ((r->dynamic || r->load_path) && pt->order < r->order) {
+    /* Body 2 at rest, or not turning on a load path: the invariants need
+     * its rotation to move. */
+    ++r->omitted;
     return 0;
   }
   if (r->row_fn) {
@@ -226,6 +230,7 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     s = &r->samples[r->nsamples];
   }
   s->theta_deg = pt->theta * (180.0 / M_PI);
+  s->load_factor = pt->load_factor;
   s->time = pt->time;
   s->iterations = pt->iterations;
   s->residual = pt->residual;
@@ -246,8 +251,9 @@ static int on_point(const fz_path_point *pt, void *ctx) {
   /* The shapes at their angles, and where a path stopped at yield ends
    * (the designer's real stroke). */
   if ((c->quantities & FZ_Q_SHAPE) && r->shape_fn && pt->q &&
-      (shape_angle(c->c, s->theta_deg) ||
-       (c->ev && c->ev->stop && c->ev->found && c->ev->theta == pt->theta)) &&
+      (shape_angle(c->c, r->load_path ? s->load_factor : s->theta_deg) ||
+       (c->ev && c->ev->stop && c->ev->found &&
+        c->ev->theta == (r->load_path ? pt->load_factor : pt->theta))) &&
       emit_shape(c, pt) < 0)
     return -1;
   return 0;
@@ -417,6 +423,14 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   res->nconstraints = fz_model_nconstraints(m);
   res->order = fz_quantities_order(c->output.quantities);
   res->dynamic = c->solver.kind == FZ_SOLVER_DYNAMIC;
+  res->load_path = c->drive.kind == FZ_DRIVE_LOAD;
+  if (res->load_path && fz_model_release_rotation(m) < 0) {
+    fz_model_free(m);
+    fz_error_set(err, -1, "%.512s: case '%s': body 2 cannot be freed", file,
+                 c->name);
+    return NULL;
+  }
+  res->nconstraints = fz_model_nconstraints(m);
   return m;
 }
 
@@ -444,6 +458,7 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
   col.quantities = c->output.quantities;
   col.ev = NULL;
   res->allowable_deg = NAN;
+  res->allowable_load_factor = NAN;
   res->stress_ratio_max = NAN;
   memset(&ev, 0, sizeof ev);
   if (yield && !res->dynamic) {
@@ -470,7 +485,10 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
     rc = fz_static_run_events(m, &c->solver, &c->drive, c->output.every_deg,
                               flags, on_point, &col, ev.g ? &ev : NULL,
                               &res->stats, err);
-  if (ev.g) {
+  if (ev.g && res->load_path) {
+    res->allowable_load_factor = ev.found ? ev.theta : NAN;
+    res->stress_ratio_max = ev.found && ev.stop ? 1.0 : ev.gmax + 1.0;
+  } else if (ev.g) {
     res->allowable_deg = ev.found ? ev.theta * (180.0 / M_PI) : NAN;
     /* A path stopped at the event ends where the ratio is 1 (a trial step
      * beyond it does not count). */

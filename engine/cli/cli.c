@@ -400,6 +400,18 @@ static void on_signal(int sig) {
   raise(sig);
 }
 
+/* Hold the interrupts (they are delivered when released) while a case's
+ * files are renamed into place and the manifest records them: a file is
+ * never in place without the manifest listing it. */
+static void hold_signals(int hold) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  sigprocmask(hold ? SIG_BLOCK : SIG_UNBLOCK, &set, NULL);
+}
+
 static void catch_signals(fz_outdir *d) {
   static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
   struct sigaction sa;
@@ -675,7 +687,13 @@ static int cmd_run(const options *o) {
       } else if (progress) {
         fprintf(stderr, " %zu rows, %.3g s CPU", res->nsamples,
                 res->time_build + res->time_solve);
-        if (c->material.yield_strength > 0.0 && isfinite(res->allowable_deg))
+        if (c->material.yield_strength > 0.0 && res->load_path &&
+            isfinite(res->allowable_load_factor))
+          fprintf(stderr, ", allowable load factor %.6g (%.4g MPa)",
+                  res->allowable_load_factor,
+                  c->material.yield_strength / c->material.safety_factor);
+        else if (c->material.yield_strength > 0.0 &&
+                 isfinite(res->allowable_deg))
           fprintf(stderr, ", allowable rotation %.6g deg (%.4g MPa)",
                   res->allowable_deg,
                   c->material.yield_strength / c->material.safety_factor);
@@ -685,20 +703,45 @@ static int cmd_run(const options *o) {
                   res->stress_ratio_max);
         fputc('\n', stderr);
       }
+      if (solved && res->stats.ncritical) {
+        /* The path stopped short of drive.to: say where and why. */
+        const double at = res->stats.critical.parameter;
+        if (res->load_path)
+          fprintf(stderr,
+                  "flexzoo: case '%s': %s at load factor %.10g (theta = "
+                  "%.6g deg): the path stops there\n",
+                  c->name,
+                  res->stats.critical.kind == FZ_CRITICAL_LIMIT
+                      ? "limit point"
+                      : "bifurcation (buckling)",
+                  at, res->stats.critical.theta * (180.0 / M_PI));
+        else
+          fprintf(stderr,
+                  "flexzoo: case '%s': %s at theta = %.10g deg: the path "
+                  "stops there\n",
+                  c->name,
+                  res->stats.critical.kind == FZ_CRITICAL_LIMIT
+                      ? "limit point"
+                      : "bifurcation (buckling)",
+                  at * (180.0 / M_PI));
+      }
       if (solved && !o->quiet)
         for (int k = 0; k < res->nwarnings; ++k)
           fprintf(stderr, "flexzoo: warning: case '%s': %s\n", c->name,
                   res->warnings[k]);
+      hold_signals(1);
       if (case_end(&co, solved) < 0)
         rc = EXIT_FAIL;
       any_plots |= solved && c->output.plots;
     }
+    hold_signals(1); /* (held already when the case's files were renamed) */
     if (rc != EXIT_OK) {
       remove_case_files(d, c);
       if (info.nfailed < (int)(sizeof info.failed / sizeof info.failed[0]))
         info.failed[info.nfailed++] = c->name;
     }
     write_manifest(d, &info, 0);
+    hold_signals(0);
     /* Done with this case: its memory goes before the next one runs. */
     if (b.models[i] && geo)
       model_geometry(b.models[i], &geo[i]);

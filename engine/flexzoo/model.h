@@ -134,6 +134,14 @@ void fz_model_set_load_factor(fz_model *m, double lf);
 double fz_model_load_factor(const fz_model *m);
 /** Number of loads set. */
 int fz_model_load_count(const fz_model *m);
+/**
+ * drive.kind: load: remove the drive, so that body 2 is free in x, y and
+ * theta and only the loads (scaled by the load factor) move it. Before a
+ * solver runs on the model. Returns 0, or -1 when it is already free.
+ */
+int fz_model_release_rotation(fz_model *m);
+/** 1 after fz_model_release_rotation. */
+int fz_model_rotation_free(const fz_model *m);
 
 /** The section of spline @p i at reference arc-length fraction @p at
  * (@p lambda: as for fz_model_strain_peak). */

@@ -20,8 +20,9 @@ extern "C" {
 /** One output row: the path coordinates, and the values of every
  * quantity of the table at fz_quantity_slot() (NaN where not computed). */
 typedef struct fz_sample {
-  double theta_deg; /**< deg */
-  double time;      /**< s (dynamic mode) */
+  double theta_deg;   /**< deg (body 2's rotation) */
+  double load_factor; /**< drive.kind load: the path parameter */
+  double time;        /**< s (dynamic mode) */
   int iterations;
   double residual;
   double v[FZ_SAMPLE_MAX];
@@ -93,7 +94,9 @@ typedef struct fz_run_result {
    * reaches yield / safety factor, located on the path (NaN: not reached,
    * or a dynamic run), and the largest stress over allowable (any step). */
   double allowable_deg;
+  double allowable_load_factor; /**< the same on a load path (NaN: not) */
   double stress_ratio_max;
+  int load_path; /**< drive.kind load */
   /** Validity warnings, once each (DESIGN.md §6.3). */
   int nwarnings;
   char warnings[FZ_MAX_WARNINGS][256];

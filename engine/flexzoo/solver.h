@@ -22,7 +22,10 @@ extern "C" {
 
 /** A converged point of the equilibrium path. */
 typedef struct fz_path_point {
-  double theta;     /**< drive angle, rad */
+  double theta;     /**< drive angle, rad (drive.kind load: body 2's
+                         rotation, a result) */
+  double load_factor; /**< drive.kind load: the path parameter; else the
+                           loads' factor (1 once applied) */
   double torque;    /**< reaction torque T, N·mm */
   double dtorque;   /**< dT/dθ, N·mm/rad (order ≥ 1) */
   double z[2];      /**< body-2 reference point, mm */
@@ -71,7 +74,20 @@ typedef struct fz_solver_stats {
   double time_linear;   /**< s (wall clock) in factorisation and solves */
   double time_derivs;   /**< s (wall clock) in path derivatives */
   size_t bandwidth;     /**< half bandwidth of the ordered KKT matrix */
+  /** A critical point where the path stopped (ncritical 1), else 0. */
+  int ncritical;
+  struct {
+    int kind;           /**< enum fz_critical_kind */
+    double parameter;   /**< drive angle (rad) or load factor there */
+    double theta;       /**< body 2's rotation there, rad */
+  } critical;
 } fz_solver_stats;
+
+/** Kinds of critical points of an equilibrium path. */
+enum fz_critical_kind {
+  FZ_CRITICAL_BIFURCATION = 1, /**< another branch crosses (buckling) */
+  FZ_CRITICAL_LIMIT = 2        /**< the path turns back (snap-through) */
+};
 
 /**
  * Walk the equilibrium path of @p m from the reference configuration
@@ -79,6 +95,16 @@ typedef struct fz_solver_stats {
  * at from_deg, every @p every_deg, and to_deg. @p order (0, 1, 2) is the
  * order of path derivatives to compute at output points. Returns 0, or < 0
  * with @p err naming the angle, the residual and the likely cause.
+ *
+ * Loads on body 2 (fz_model_set_loads) are applied at from_deg first. With
+ * drive->kind FZ_DRIVE_LOAD (and fz_model_release_rotation) the path
+ * parameter is the loads' factor instead: from, to and every are load
+ * factors, and the points' theta is body 2's rotation, their path
+ * derivatives with respect to it by the chain rule (order 0 where it does
+ * not turn). Where the path meets a critical point (the KKT determinant
+ * changes sign) it stops there, the point located by bisection to the
+ * tolerance and classified in stats->critical; the points before it have
+ * been handed to @p fn and the run returns 0.
  */
 int fz_static_run(fz_model *m, const fz_solver_options *opt,
                   const fz_drive *drive, double every_deg, int order,

@@ -393,7 +393,8 @@ fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
     /* The holder's PID in the file, for a human who wonders. */
     char pid[32];
     const int n = snprintf(pid, sizeof pid, "%ld\n", (long)getpid());
-    if (ftruncate(d->lockfd, 0) != 0 || pwrite(d->lockfd, pid, (size_t)n, 0) < 0)
+    if (ftruncate(d->lockfd, 0) != 0 ||
+        pwrite(d->lockfd, pid, (size_t)n, 0) < 0)
       (void)0; /* the lock holds whether or not the note could be written */
   }
   d->started = time(NULL);
@@ -469,8 +470,7 @@ static fz_outfile *create(fz_outdir *d, const char *name, int manifest,
   }
   if ((dirfd = locate(d, name, &base, err)) < 0)
     return NULL;
-  snprintf(tmp, sizeof tmp, ".%s.tmp-%ld-%lu", base, (long)getpid(),
-           d->seq++);
+  snprintf(tmp, sizeof tmp, ".%s.tmp-%ld-%lu", base, (long)getpid(), d->seq++);
   fd = openat(dirfd, tmp, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
               0666);
   if (fd < 0) {
@@ -589,9 +589,9 @@ int fz_outdir_scratch(fz_outdir *d, const char *sub, char *rel, size_t size,
     /* A leftover of a killed run with our PID: remove it first. */
     unlinkat(sfd, s->scratch, AT_REMOVEDIR);
     if (mkdirat(sfd, s->scratch, 0700) != 0 ||
-        (s->scratch_fd = openat(sfd, s->scratch,
-                                O_RDONLY | O_DIRECTORY | O_NOFOLLOW |
-                                    O_CLOEXEC)) < 0) {
+        (s->scratch_fd =
+             openat(sfd, s->scratch,
+                    O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC)) < 0) {
       fz_error_set(err, -1, "cannot create %s/%s/%s: %s", d->path, sub,
                    s->scratch, strerror(errno));
       s->scratch[0] = '\0';
@@ -729,8 +729,8 @@ static void utc(FILE *f, time_t t) {
     fputs("null", f);
 }
 
-int fz_outdir_manifest(fz_outdir *d, const fz_manifest_info *info,
-                       int complete, fz_error *err) {
+int fz_outdir_manifest(fz_outdir *d, const fz_manifest_info *info, int complete,
+                       fz_error *err) {
   fz_outfile *o = create(d, FZ_MANIFEST_NAME, 1, err);
   FILE *f;
   size_t nstale;

@@ -15,19 +15,25 @@
 #include "json.h"
 #include "numfmt.h"
 
-/* The columns of a case's rows, in order: theta_deg, the requested
- * quantities' columns in table order, and time_s in dynamic mode. */
+/* The columns of a case's rows, in order: load_factor on a load path,
+ * theta_deg, the requested quantities' columns in table order, and time_s
+ * in dynamic mode. */
 typedef struct columns {
   size_t n;
-  const char *name[FZ_SAMPLE_MAX + 2];
-  int slot[FZ_SAMPLE_MAX + 2];   /* into fz_sample.v; -1 theta, -2 time */
-  char label[FZ_SAMPLE_MAX + 2]; /* the value is a spline's index */
+  const char *name[FZ_SAMPLE_MAX + 3];
+  int slot[FZ_SAMPLE_MAX + 3];   /* into fz_sample.v; -1 theta, -2 time, -3
+                                    load factor */
+  char label[FZ_SAMPLE_MAX + 3]; /* the value is a spline's index */
 } columns;
 
 static void columns_of(const fz_case *c, const fz_run_result *res,
                        columns *cols) {
   cols->n = 0;
   memset(cols->label, 0, sizeof cols->label);
+  if (c->drive.kind == FZ_DRIVE_LOAD) {
+    cols->name[cols->n] = "load_factor";
+    cols->slot[cols->n++] = -3;
+  }
   cols->name[cols->n] = "theta_deg";
   cols->slot[cols->n++] = -1;
   for (size_t i = 0; i < fz_quantity_count(); ++i) {
@@ -47,7 +53,10 @@ static void columns_of(const fz_case *c, const fz_run_result *res,
 }
 
 static double value(const fz_sample *s, int slot) {
-  return slot == -1 ? s->theta_deg : slot == -2 ? s->time : s->v[slot];
+  return slot == -1   ? s->theta_deg
+         : slot == -2 ? s->time
+         : slot == -3 ? s->load_factor
+                      : s->v[slot];
 }
 
 /* The label a label column's value stands for, NULL if none. */
@@ -227,8 +236,13 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
     fputs(res->nsamples ? "\n  ],\n" : "],\n", f);
   if (c->material.yield_strength > 0.0) {
     /* null when not reached (or a dynamic run), with the largest ratio. */
-    fputs("  \"allowable_rotation_deg\": ", f);
-    fz_json_number(f, res->allowable_deg);
+    if (res->load_path) {
+      fputs("  \"allowable_load_factor\": ", f);
+      fz_json_number(f, res->allowable_load_factor);
+    } else {
+      fputs("  \"allowable_rotation_deg\": ", f);
+      fz_json_number(f, res->allowable_deg);
+    }
     fputs(", \"stress_ratio_max\": ", f);
     fz_json_number(f, res->stress_ratio_max);
     fputs(",\n", f);
@@ -245,6 +259,27 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
             "\"columns\": \"its x, y, rotation\"},\n",
             follower ? "false" : "true");
   }
+  /* Where the path stopped at a critical point (DESIGN.md 6.1). */
+  fputs("  \"critical_points\": [", f);
+  if (res->stats.ncritical) {
+    const int load = res->load_path;
+    fprintf(f, "{\"kind\": \"%s\", \"load_factor\": ",
+            res->stats.critical.kind == FZ_CRITICAL_LIMIT ? "limit point"
+                                                          : "bifurcation");
+    fz_json_number(f, load ? res->stats.critical.parameter
+                           : (c->nloads > 0 ? 1.0 : 0.0));
+    fputs(", \"theta_deg\": ", f);
+    fz_json_number(
+        f, (load ? res->stats.critical.theta : res->stats.critical.parameter) *
+               (180.0 / M_PI));
+    fputc('}', f);
+  }
+  fputs("],\n", f);
+  if (res->load_path)
+    fprintf(f,
+            "  \"load_path\": {\"rows_omitted_where_body2_does_not_turn\": "
+            "%zu},\n",
+            res->omitted);
   fputs("  \"warnings\": [", f);
   for (int i = 0; i < res->nwarnings; ++i) {
     fputs(i ? ",\n    " : "\n    ", f);

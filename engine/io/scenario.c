@@ -585,6 +585,7 @@ typedef struct sectdef {
 
 static const char *const knots_words[] = {"uniform", "graded", NULL};
 static const char *const profile_words[] = {"ramp", "smooth", NULL};
+static const char *const drive_kind_words[] = {"rotation", "load", NULL};
 static const char *const kind_words[] = {"static", "dynamic", NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
 
@@ -627,9 +628,11 @@ static const keydef drive_keys[] = {
     {"duration", K_REAL, OFF(drive.duration), R_POS, 0, 0, NULL, NULL},
     {"profile", K_ENUM, OFF(drive.profile), R_NONE, 0, 0, "drive profile",
      profile_words},
+    {"kind", K_ENUM, OFF(drive.kind), R_NONE, 0, 0, "drive kind",
+     drive_kind_words},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const drive_names[] = {"from", "to", "duration", "profile",
-                                          NULL};
+static const char *const drive_names[] = {"from",    "to",   "duration",
+                                          "profile", "kind", NULL};
 
 static const keydef solver_keys[] = {
     {"kind", K_ENUM, OFF(solver.kind), R_NONE, 0, 0, "solver kind", kind_words},
@@ -683,6 +686,7 @@ enum {
 };
 enum { NKEYMAX = 8 };
 enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1, K_DURATION = 2 };
+enum { K_DRIVE_KIND = 4, K_QUANTITIES = 1 };
 enum { K_KIND = 0, K_MAX_STEP = 3, K_TIME_STEP = 4, K_EVERY = 0 };
 enum { K_STOP_AT_YIELD = 4, K_SHAPE_EVERY = 6 };
 
@@ -1240,6 +1244,32 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                   "rows)",
                   cs->name, cs->output.shape_every_deg, cs->output.every_deg);
   }
+  if (cs->drive.kind == FZ_DRIVE_LOAD) {
+    const fz_mark at = key_mark(c, marks, S_DRIVE, K_DRIVE_KIND, cs);
+    const unsigned drive_only = FZ_Q_TORQUE | FZ_Q_STIFFNESS;
+    if (cs->nloads == 0)
+      return fail(c, at,
+                  "case '%s': drive.kind: load walks the loads' factor, but "
+                  "the case has no loads",
+                  cs->name);
+    if (cs->solver.kind == FZ_SOLVER_DYNAMIC)
+      return fail(c, at,
+                  "case '%s': drive.kind: load is a quasi-static path; the "
+                  "dynamic solver drives body 2's rotation",
+                  cs->name);
+    /* The default quantities without the drive's; asked for, refused. */
+    if (!marks[S_OUTPUT][K_QUANTITIES].line &&
+        !c->dmarks[S_OUTPUT][K_QUANTITIES].line)
+      cs->output.quantities &= ~drive_only;
+    if (cs->output.quantities & drive_only)
+      return fail(c, key_mark(c, marks, S_OUTPUT, K_QUANTITIES, cs),
+                  "case '%s': %s does not exist when drive.kind is load "
+                  "(body 2 is free and nothing drives it; its rotation "
+                  "theta_deg is a result)",
+                  cs->name,
+                  (cs->output.quantities & FZ_Q_TORQUE) ? "torque"
+                                                        : "stiffness");
+  }
   if (cs->nloads > 0 && cs->solver.kind == FZ_SOLVER_DYNAMIC)
     return fail(c, cs->loads_mark,
                 "case '%s': loads are applied by the quasi-static solver; "
@@ -1418,6 +1448,8 @@ fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
   fz_scenario *s = NULL;
   fz_mark start = {1, 1};
 
+  /* All of it: dmarks (where defaults set a key) is read for every case. */
+  memset(&c, 0, sizeof c);
   c.file = name ? name : "<input>";
   c.err = err;
   c.text = text ? text : "";

@@ -73,6 +73,21 @@ int fz_model_load_count(const fz_model *m) {
   return m->nloads;
 }
 
+int fz_model_release_rotation(fz_model *m) {
+  /* The drive is the last constraint and the last row (model.c). */
+  if (m->free_rotation || m->ncons == 0 ||
+      m->cons[m->ncons - 1].type != FZ_C_DRIVE)
+    return -1;
+  --m->ncons;
+  --m->nc;
+  m->free_rotation = 1;
+  return 0;
+}
+
+int fz_model_rotation_free(const fz_model *m) {
+  return m->free_rotation;
+}
+
 /* Q and its derivatives in phi at q for load l: Q, dQ/dphi, d2Q/dphi2
  * (each (x, y, phi)); Q depends on body 2's angle only. */
 static void load_q(const fz_model_load *l, double phi, double Q[3],
@@ -124,9 +139,9 @@ void fz_loads_kkt(const fz_model *m, const double *q, double *F,
   }
 }
 
-void fz_loads_dir(const fz_model *m, const double *q, const double *v,
-                  double *d1, double *d2) {
-  const double lf = m->load_factor, phi = q[m->body_off + 2];
+void fz_loads_dir(const fz_model *m, const double *q, double lf,
+                  const double *v, double *d1, double *d2) {
+  const double phi = q[m->body_off + 2];
   const size_t b = m->body_off;
   const double dphi = v[b + 2];
   if (m->nloads == 0 || lf == 0.0)

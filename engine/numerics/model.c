@@ -696,7 +696,7 @@ void fz_model_kkt_dir(const fz_model *m, const double *x, const double *v,
     for (int k = 0; k < m->ncons; ++k)
       fz_constraint_d2(&m->cons[k], x, m->body_off, lambda, v, v + m->ndof, d2,
                        d2 + m->ndof);
-  fz_loads_dir(m, x, v, d1, d2);
+  fz_loads_dir(m, x, m->load_factor, v, d1, d2);
 }
 
 void fz_model_spline_point(const fz_model *m, const double *q, int i, double at,

@@ -41,6 +41,9 @@ struct fz_model {
   int nloads;
   struct fz_model_load *loads;
   double load_factor;
+  /* drive.kind: load: the drive constraint is gone, body 2 is free in x,
+   * y and theta (loads.c). */
+  int free_rotation;
 };
 
 /* A load as the model holds it: force or moment over E * depth, its point
@@ -58,8 +61,8 @@ typedef struct fz_model_load {
  * that times v, d2 += -lf D2Q[v, v]; any output may be NULL. */
 void fz_loads_kkt(const fz_model *m, const double *q, double *F,
                   const fz_mat_ref *K);
-void fz_loads_dir(const fz_model *m, const double *q, const double *v,
-                  double *d1, double *d2);
+void fz_loads_dir(const fz_model *m, const double *q, double lf,
+                  const double *v, double *d1, double *d2);
 /* dF/d(load factor) = -Q(q) into F[0..ndof) (overwritten; the rest 0). */
 void fz_loads_param(const fz_model *m, const double *q, double *F);
 

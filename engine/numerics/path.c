@@ -14,7 +14,8 @@ void fz_path_point_set(const fz_model *m, const double *x, double theta,
                        const double d2[3], fz_path_point *pt) {
   memset(pt, 0, sizeof *pt);
   pt->theta = theta;
-  pt->torque = m->stiff * x[m->ndof + m->nc - 1];
+  /* The drive's multiplier; a free body 2 has no drive. */
+  pt->torque = m->free_rotation ? 0.0 : m->stiff * x[m->ndof + m->nc - 1];
   fz_model_reference_point(m, x, pt->z);
   fz_model_frame_origin(m, x, pt->origin);
   pt->q = x;

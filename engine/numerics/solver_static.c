@@ -107,11 +107,14 @@ typedef struct walk {
   double *hist; /* the last PRED_POINTS converged points, oldest first */
   double hist_theta[PRED_POINTS];
   int nhist;
-  int restart;       /* a step from the polynomial predictor was rejected */
-  fz_path_event *ev; /* the event watched, or NULL */
-  int watching;      /* on the output part of the path */
-  double g_prev;     /* the event function at the last accepted point */
-  int sign0;         /* the KKT determinant's sign of a stable equilibrium */
+  int restart;        /* a step from the polynomial predictor was rejected */
+  fz_path_event *ev;  /* the event watched, or NULL */
+  int watching;       /* on the output part of the path */
+  double g_prev;      /* the event function at the last accepted point */
+  int sign0;          /* the KKT determinant's sign of a stable equilibrium */
+  int load_path;      /* drive.kind load: the parameter is the load factor */
+  int watch_critical; /* stop at a change of the determinant's sign */
+  int critical;       /* 1: the path met a critical point (stats->critical) */
 } walk;
 
 /* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
@@ -160,11 +163,22 @@ static void history_push(walk *w, double theta) {
 
 static double scaled_residual(walk *w, const double *F);
 
+/* The KKT system at x for the path parameter p: the drive angle, or on a
+ * load path the loads' factor (no drive then). */
+static void kkt_at(walk *w, double p, double *F, const fz_mat_ref *K) {
+  if (w->load_path) {
+    fz_model_set_load_factor(w->m, p);
+    fz_model_kkt(w->m, w->x, 0.0, F, K);
+  } else {
+    fz_model_kkt(w->m, w->x, p, F, K);
+  }
+}
+
 /* Assemble K (and F) at x and factor it. */
 static int factor_at(walk *w, double theta, double *F) {
   double t0 = fz_walltime(), t1, ratio;
   int sing;
-  fz_model_kkt(w->m, w->x, theta, F, fz_kkt_matrix(w->kkt));
+  kkt_at(w, theta, F, fz_kkt_matrix(w->kkt));
   t1 = fz_walltime();
   sing = fz_kkt_factor(w->kkt, &ratio);
   w->tmark = fz_walltime();
@@ -197,7 +211,7 @@ static int newton(walk *w, double theta, int *iters) {
       t0 = w->tmark;
     } else {
       const double ta = fz_walltime();
-      fz_model_kkt(w->m, w->x, theta, w->F, NULL);
+      kkt_at(w, theta, w->F, NULL);
       t0 = fz_walltime();
       w->st->time_assembly += t0 - ta;
     }
@@ -265,7 +279,7 @@ static double scaled_residual(walk *w, const double *F) {
 
 /* The same with the residual evaluated at x (for failure messages). */
 static double residual(walk *w, double theta) {
-  fz_model_kkt(w->m, w->x, theta, w->F, NULL);
+  kkt_at(w, theta, w->F, NULL);
   return scaled_residual(w, w->F);
 }
 
@@ -286,8 +300,15 @@ static double rel_size_floor(const walk *w, const double *v, const double *u,
   return fmax(uq > 0.0 ? nq / uq : nq, ul > 0.0 ? nl / ul : nl);
 }
 
-/* Right-hand side of the tangent equation K t = -F_theta = -e_drive. */
+/* Right-hand side of the tangent equation K t = -F_p: -e_drive for the
+ * drive angle; on a load path Q(q), the loads' generalised forces at x. */
 static void drive_rhs(const walk *w, double *b) {
+  if (w->load_path) {
+    fz_loads_param(w->m, w->x, b);
+    for (size_t i = 0; i < w->N; ++i)
+      b[i] = -b[i];
+    return;
+  }
   memset(b, 0, w->N * sizeof *b);
   b[w->ndof + w->drive_row] = -1.0;
 }
@@ -359,6 +380,14 @@ static int derivatives(walk *w, double theta, int order) {
   }
   if (order >= 2) {
     fz_model_kkt_dir(w->m, w->x, w->dtan, NULL, w->rhs);
+    /* On a load path F_p = -Q(q) depends on x: x'' also carries
+     * 2 dF_p/dx x' = -2 dQ/dq x' (the loads' stiffness at factor 1). */
+    if (w->load_path) {
+      memset(w->Fp, 0, w->N * sizeof *w->Fp);
+      fz_loads_dir(w->m, w->x, 1.0, w->dtan, w->Fp, NULL);
+      for (size_t i = 0; i < w->N; ++i)
+        w->rhs[i] += 2.0 * w->Fp[i];
+    }
     for (size_t i = 0; i < w->N; ++i)
       w->acc[i] = w->rhs[i] = -w->rhs[i];
     fz_kkt_solve(w->kkt, w->acc);
@@ -390,14 +419,39 @@ static const char *cause(int status) {
   }
 }
 
+/* Body 2's rotation must turn by at least this much per unit load factor
+ * (rad) for derivatives with respect to it (the chain rule divides by
+ * it). */
+#define TURN_MIN 1e-9
+
 static void fill_point(walk *w, double theta, int order, int iters, double res,
                        fz_path_point *pt) {
   const size_t b = w->m->body_off;
   const double *t = w->dtan, *a = w->acc;
-  const double d1[3] = {t[b], t[b + 1], t[b + 2]};
-  const double d2[3] = {a[b], a[b + 1], a[b + 2]};
-  fz_path_point_set(w->m, w->x, theta, order, d1, t[w->ndof + w->drive_row], d2,
-                    pt);
+  if (w->load_path) {
+    /* Derivatives with respect to body 2's rotation th by the chain rule
+     * through the load factor p: x_th = x_p / th_p, x_thth = (x_pp -
+     * x_th th_pp) / th_p^2. */
+    const double tp = order >= 1 ? t[b + 2] : 0.0;
+    double d1[3] = {0, 0, 0}, d2[3] = {0, 0, 0};
+    if (order >= 1 && fabs(tp) > TURN_MIN) {
+      for (int i = 0; i < 3; ++i)
+        d1[i] = t[b + (size_t)i] / tp;
+      if (order >= 2)
+        for (int i = 0; i < 3; ++i)
+          d2[i] = (a[b + (size_t)i] - d1[i] * a[b + 2]) / (tp * tp);
+    } else {
+      order = 0; /* body 2 does not turn: no centrodes here */
+    }
+    fz_path_point_set(w->m, w->x, w->x[b + 2], order, d1, 0.0, d2, pt);
+    pt->load_factor = theta;
+  } else {
+    const double d1[3] = {t[b], t[b + 1], t[b + 2]};
+    const double d2[3] = {a[b], a[b + 1], a[b + 2]};
+    fz_path_point_set(w->m, w->x, theta, order, d1, t[w->ndof + w->drive_row],
+                      d2, pt);
+    pt->load_factor = w->m->nloads > 0 ? 1.0 : 0.0;
+  }
   pt->iterations = iters;
   pt->residual = res;
 }
@@ -484,6 +538,85 @@ static int watch_event(walk *w, double theta0, double *theta) {
   }
   w->g_prev = g1;
   return 0;
+}
+
+/* ----------------------------------------------------- critical points --- */
+
+static int stable_sign(walk *w, double theta, int *sign);
+
+/* Bisections locating a critical point, at most; they stop at the solver's
+ * tolerance of the parameter. */
+#define CRITICAL_MAXIT 60
+
+/* Size of the path tangent's body-2 part at the factorised x (positions
+ * relative to the model's size): it grows without bound towards a limit
+ * point and stays finite through a bifurcation of a symmetric branch. */
+static double tangent_size(walk *w) {
+  const size_t b = w->m->body_off;
+  drive_rhs(w, w->rhs);
+  fz_kkt_solve(w->kkt, w->rhs);
+  return fmax(fmax(fabs(w->rhs[b]), fabs(w->rhs[b + 1])) / w->m->lscale,
+              fabs(w->rhs[b + 2]));
+}
+
+/* The determinant's sign changed between the accepted points p0 (state in
+ * xsave) and p1 (state in x). Confirm it at x, then bisect on the sign with
+ * a Newton solve at every trial (from the line between the bracket's
+ * states) to the solver's tolerance, and classify. Returns 1 when the
+ * critical point is real (stats->critical filled; x then holds the state
+ * at p0, the last stable point), 0 for a false alarm (the last matrix was
+ * not at x; x and its factorisation are kept). */
+static int check_critical(walk *w, double p0, double p1) {
+  const size_t N = w->N;
+  double *x0 = w->Fm, *x1 = w->Fp, lo = p0, hi = p1, n_far, n_near, d_far;
+  double theta_c;
+  int s1;
+  if (stable_sign(w, p1, &s1) == 0 && s1 == w->sign0)
+    return 0;
+  memcpy(x1, w->x, N * sizeof *x1);
+  memcpy(x0, w->xsave, N * sizeof *x0);
+  /* The tangent's size at p0, for the classification. */
+  memcpy(w->x, x0, N * sizeof *x0);
+  n_far = stable_sign(w, p0, &s1) == 0 ? tangent_size(w) : NAN;
+  n_near = n_far;
+  d_far = fabs(p1 - p0);
+  for (int it = 0; it < CRITICAL_MAXIT; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    int iters, sign;
+    if (fabs(hi - lo) <= w->opt->tolerance * fmax(1.0, fabs(mid)))
+      break;
+    for (size_t i = 0; i < N; ++i) {
+      const double f = (mid - lo) / (hi - lo);
+      w->x[i] = x0[i] + f * (x1[i] - x0[i]);
+    }
+    if (newton(w, mid, &iters) == NEWTON_OK &&
+        stable_sign(w, mid, &sign) == 0 && sign == w->sign0) {
+      lo = mid;
+      memcpy(x0, w->x, N * sizeof *x0);
+      n_near = tangent_size(w);
+    } else {
+      hi = mid;
+      /* Past it, or singular at it: the far end of the bracket is the
+       * interpolation's, which is as good for the next trial. */
+    }
+  }
+  theta_c = x0[w->m->body_off + 2];
+  w->st->ncritical = 1;
+  w->st->critical.parameter = 0.5 * (lo + hi);
+  w->st->critical.theta = theta_c;
+  /* A limit point: the tangent grows like 1 / distance (n_near / n_far
+   * about d_far / d_near); through a bifurcation it stays bounded. */
+  {
+    const double d_near = fmax(fabs(0.5 * (lo + hi) - lo), 1e-300);
+    const double grow = n_near / n_far;
+    w->st->critical.kind = isfinite(grow) && grow > sqrt(d_far / d_near)
+                               ? FZ_CRITICAL_LIMIT
+                               : FZ_CRITICAL_BIFURCATION;
+  }
+  memcpy(w->x, w->xsave, N * sizeof *w->x);
+  w->factor_dist = HUGE_VAL;
+  w->critical = 1;
+  return 1;
 }
 
 /* Step along the path from *theta to exactly target, adapting *h. */
@@ -609,6 +742,14 @@ static int walk_to(walk *w, double *theta, double target, double *h,
       history_push(w, th1);
       if (watch_event(w, theta0, theta))
         return 1; /* stopped at the event: *theta and x are there */
+      /* The sign of the last factorisation's determinant (at x, or at a
+       * point of this step close to it) says whether the path has crossed a
+       * critical point: then it ends before it, never on another branch. */
+      if (w->watch_critical && fz_kkt_det_sign(w->kkt) != w->sign0 &&
+          check_critical(w, theta0, th1)) {
+        *theta = theta0;
+        return 1;
+      }
     }
     if (w->nhist < PRED_MIN) {
       /* The tangent predicts the next step. Newton's last matrix was taken
@@ -645,6 +786,23 @@ static int walk_to(walk *w, double *theta, double target, double *h,
  * R(phi) r: K_u = T^T S T, dX = dz + (v_y, -v_x) dphi (the net force on
  * body 2 is the drive's moment alone, so the map's curvature adds
  * nothing). Scaled back by E * depth. */
+/* Inverse of a 3 x 3 matrix (adjugate over determinant). */
+static void inverse3(const double A[3][3], double B[3][3]) {
+  const double c00 = A[1][1] * A[2][2] - A[1][2] * A[2][1],
+               c01 = A[1][2] * A[2][0] - A[1][0] * A[2][2],
+               c02 = A[1][0] * A[2][1] - A[1][1] * A[2][0];
+  const double det = A[0][0] * c00 + A[0][1] * c01 + A[0][2] * c02;
+  B[0][0] = c00 / det;
+  B[1][0] = c01 / det;
+  B[2][0] = c02 / det;
+  B[0][1] = (A[0][2] * A[2][1] - A[0][1] * A[2][2]) / det;
+  B[1][1] = (A[0][0] * A[2][2] - A[0][2] * A[2][0]) / det;
+  B[2][1] = (A[0][1] * A[2][0] - A[0][0] * A[2][1]) / det;
+  B[0][2] = (A[0][1] * A[1][2] - A[0][2] * A[1][1]) / det;
+  B[1][2] = (A[0][2] * A[1][0] - A[0][0] * A[1][2]) / det;
+  B[2][2] = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det;
+}
+
 static void support(walk *w, double out[9]) {
   const size_t b = w->m->body_off, dr = w->ndof + w->drive_row;
   const int sweep =
@@ -652,6 +810,22 @@ static void support(walk *w, double out[9]) {
   double C[2][2], lam[2], Sbb[2][2], Sbp[2], Spb[2], Spp, S[3][3], T[3][3];
   double *v = w->rhs, *r = w->Fp; /* free after derivatives() */
   const double *t = w->dtan;
+  if (w->load_path) {
+    /* No drive: three solves give body 2's whole compliance. */
+    double Cb[3][3];
+    for (int j = 0; j < 3; ++j) {
+      memset(r, 0, w->N * sizeof *r);
+      r[b + (size_t)j] = 1.0;
+      memcpy(v, r, w->N * sizeof *v);
+      fz_kkt_solve(w->kkt, v);
+      if (sweep)
+        refine(w, v, r);
+      for (int i = 0; i < 3; ++i)
+        Cb[i][j] = v[b + (size_t)i];
+    }
+    inverse3(Cb, S);
+    goto transform;
+  }
   for (int j = 0; j < 2; ++j) {
     memset(r, 0, w->N * sizeof *r);
     r[b + (size_t)j] = 1.0;
@@ -678,24 +852,24 @@ static void support(walk *w, double out[9]) {
   S[0][0] = Sbb[0][0], S[0][1] = Sbb[0][1], S[0][2] = Sbp[0];
   S[1][0] = Sbb[1][0], S[1][1] = Sbb[1][1], S[1][2] = Sbp[1];
   S[2][0] = Spb[0], S[2][1] = Spb[1], S[2][2] = Spp;
-  {
-    const fz_model *m = w->m;
-    const double phi = w->x[b + 2], c = cos(phi), sn = sin(phi);
-    const double vx = c * m->ref_body[0] - sn * m->ref_body[1],
-                 vy = sn * m->ref_body[0] + c * m->ref_body[1];
-    memset(T, 0, sizeof T);
-    T[0][0] = T[1][1] = T[2][2] = 1.0;
-    T[0][2] = vy;
-    T[1][2] = -vx;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double a = 0.0;
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l)
-            a += T[k][i] * S[k][l] * T[l][j];
-        out[3 * i + j] = m->stiff * a;
-      }
-  }
+transform : {
+  const fz_model *m = w->m;
+  const double phi = w->x[b + 2], c = cos(phi), sn = sin(phi);
+  const double vx = c * m->ref_body[0] - sn * m->ref_body[1],
+               vy = sn * m->ref_body[0] + c * m->ref_body[1];
+  memset(T, 0, sizeof T);
+  T[0][0] = T[1][1] = T[2][2] = 1.0;
+  T[0][2] = vy;
+  T[1][2] = -vx;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double a = 0.0;
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l)
+          a += T[k][i] * S[k][l] * T[l][j];
+      out[3 * i + j] = m->stiff * a;
+    }
+}
 }
 
 static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
@@ -853,9 +1027,13 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
                          fz_solver_stats *stats, fz_error *err) {
   walk w;
   fz_solver_stats local;
-  const double from = drive->from_deg * DEG, to = drive->to_deg * DEG;
-  const double hmax = (opt->max_step_deg > 0 ? opt->max_step_deg : 5.0) * DEG;
-  const double every = fabs(every_deg) * DEG;
+  /* A load path walks the load factor: from, to, every and max_step are
+   * in its units, not degrees. */
+  const int load_path = drive->kind == FZ_DRIVE_LOAD;
+  const double unit = load_path ? 1.0 : DEG;
+  const double from = drive->from_deg * unit, to = drive->to_deg * unit;
+  const double hmax = (opt->max_step_deg > 0 ? opt->max_step_deg : 5.0) * unit;
+  const double every = fabs(every_deg) * unit;
   const double dir = to >= from ? 1.0 : -1.0;
   double theta = 0.0, h;
   long k = 0;
@@ -873,6 +1051,14 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
   w.N = m->ndof + m->nc;
   w.drive_row = m->nc - 1;
   w.ev = ev;
+  w.load_path = load_path;
+  w.watch_critical = 1;
+  if (load_path && (!m->free_rotation || m->nloads == 0))
+    return fz_error_set(err, -1,
+                        "a load path needs loads and body 2 free (no drive)");
+  if (!load_path && m->free_rotation)
+    return fz_error_set(err, -1,
+                        "body 2 has no drive: walk it with drive.kind load");
   if (ev) {
     ev->found = 0;
     ev->theta = NAN;
@@ -913,6 +1099,7 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
                       m->type->name, w.pivot_ratio);
     goto done;
   }
+  w.sign0 = fz_kkt_det_sign(w.kkt); /* the unloaded hinge is stable */
   tangent(&w);
   /* Multipliers grow from zero: their size after LAM_FLOOR_ANGLE of drive
    * is the floor of their relative convergence test, as the model's size
@@ -924,8 +1111,12 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
   h = fmin(hmax, every);
   if (from != 0.0 && (rc = walk_to(&w, &theta, from, &h, hmax, err)) < 0)
     goto done;
+  if (w.critical) {
+    rc = 0;
+    goto done; /* before the first output point */
+  }
   /* Loads first, at the start angle, then held while the drive turns. */
-  if (m->nloads > 0 && (rc = apply_loads(&w, theta, err)) < 0)
+  if (!load_path && m->nloads > 0 && (rc = apply_loads(&w, theta, err)) < 0)
     goto done;
   /* The event is watched from the first output point on; reached there
    * already, it is there. */
@@ -948,6 +1139,8 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
       target = to;
     if ((rc = walk_to(&w, &theta, target, &h, hmax, err)) < 0)
       goto done;
+    if (w.critical)
+      break; /* the path ends before its critical point */
     if ((rc = emit(&w, theta, order, fn, ctx, err)) < 0)
       goto done;
     if (ev && ev->found && ev->stop)
