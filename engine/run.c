@@ -241,6 +241,11 @@ static int on_point(const fz_path_point *pt, void *ctx) {
     if ((c->quantities & q->bit) && q->fill)
       q->fill(pt, &c->env, s->v + fz_quantity_slot(q));
   }
+  if (pt->unstable)
+    warn(r, "unstable",
+         "the equilibrium at theta = %.6g deg is unstable (a mode of "
+         "negative stiffness; its frequency is reported as 0 Hz)",
+         pt->theta * (180.0 / M_PI));
   check_strain(c, pt,
                (c->quantities & FZ_Q_STRESS)
                    ? s->v + fz_quantity_slot(fz_quantity_by_bit(FZ_Q_STRESS))

@@ -42,6 +42,8 @@ typedef struct fz_path_point {
   double time;          /**< s (dynamic mode; the static solver leaves 0) */
   int nfreq;            /**< natural frequencies computed (0 or FZ_NFREQ) */
   double freq[3];       /**< lowest natural frequencies, Hz */
+  int unstable;         /**< the modal analysis found a mode of negative
+                             stiffness (reported at 0 Hz) */
   int has_support;      /**< support[] computed (FZ_PATH_SUPPORT) */
   /** Tangent stiffness of body 2 at its reference point, fixed frame, the
    * beams in equilibrium (condensed), the loads' geometric stiffness
@@ -156,8 +158,11 @@ int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,
 
 /**
  * Lowest @p nwant natural frequencies (Hz) of the model linearised about
- * the equilibrium x = (q, lambda), with the drive holding body 2's rotation;
- * needs fz_model_set_mass. Returns 0 or < 0 (e.g. an unstable equilibrium).
+ * the equilibrium x = (q, lambda), with the drive holding body 2's rotation
+ * (if it has one), the loads' geometric stiffness included; needs
+ * fz_model_set_mass. Returns 0; 1 for an unstable equilibrium (a mode of
+ * negative stiffness, reported at 0 Hz, the others as they are); < 0 with
+ * @p err when there is nothing to compute.
  */
 int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
                          double *hz, fz_error *err);

@@ -1270,6 +1270,14 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                   (cs->output.quantities & FZ_Q_TORQUE) ? "torque"
                                                         : "stiffness");
   }
+  if (cs->output.quantities & FZ_Q_FREQUENCIES)
+    for (int i = 0; i < cs->nloads; ++i)
+      if (cs->loads[i].kind == FZ_LOAD_FORCE && cs->loads[i].follower)
+        return fail(c, key_mark(c, marks, S_OUTPUT, K_QUANTITIES, cs),
+                    "case '%s': frequencies under a follower load (frame: "
+                    "body) would need a non-symmetric eigenproblem (the load "
+                    "is not conservative); use a dead load (frame: fixed)",
+                    cs->name);
   if (cs->nloads > 0 && cs->solver.kind == FZ_SOLVER_DYNAMIC)
     return fail(c, cs->loads_mark,
                 "case '%s': loads are applied by the quasi-static solver; "

@@ -83,6 +83,32 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
     rc = fz_error_set(err, -1, "out of memory for the modal analysis");
     goto done;
   }
+  /* The loads' geometric stiffness (dead loads: symmetric; a follower's is
+   * not, and the scenario refuses frequencies with one), in N/mm. */
+  if (m->nloads > 0) {
+    fz_mat_ref kref = {NULL, NULL, NULL};
+    if (fz_mat_ref_dense_init(&kref, Kf->data, n, Kf->tda) < 0) {
+      rc = fz_error_set(err, -1, "out of memory for the modal analysis");
+      goto done;
+    }
+    {
+      /* fz_loads_kkt adds in solver units; scale the block after. */
+      double before[9];
+      const size_t b = m->body_off;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          before[3 * i + j] = gsl_matrix_get(Kf, b + (size_t)i, b + (size_t)j);
+      fz_loads_kkt(m, x, NULL, &kref);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double v = gsl_matrix_get(Kf, b + (size_t)i, b + (size_t)j);
+          gsl_matrix_set(Kf, b + (size_t)i, b + (size_t)j,
+                         before[3 * i + j] +
+                             m->stiff * (v - before[3 * i + j]));
+        }
+    }
+    fz_mat_ref_dense_clear(&kref);
+  }
   fz_model_mass_add(m, m->stiff, &mref);
   fz_model_constraint_jacobian(m, x, J);
   for (size_t i = 0; i < nc; ++i)
@@ -109,20 +135,53 @@ int fz_modal_frequencies(const fz_model *m, const double *x, int nwant,
       goto done;
     }
   }
-  /* M z = mu K z: needs K positive definite (a stable equilibrium). */
-  status = gsl_eigen_gensymm(Mr, Kr, eval, ws);
-  if (status != GSL_SUCCESS) {
-    rc = fz_error_set(err, -1,
-                      "the reduced stiffness is not positive definite: not a "
-                      "stable equilibrium, no natural frequencies");
-    goto done;
+  /* M z = mu K z: needs K positive definite (a stable equilibrium). Kept
+   * copies: gensymm overwrites its matrices. */
+  {
+    gsl_matrix *K2 = gsl_matrix_alloc(r, r), *M2 = gsl_matrix_alloc(r, r);
+    if (!K2 || !M2) {
+      gsl_matrix_free(K2);
+      gsl_matrix_free(M2);
+      rc = fz_error_set(err, -1, "out of memory for the modal analysis");
+      goto done;
+    }
+    gsl_matrix_memcpy(K2, Kr);
+    gsl_matrix_memcpy(M2, Mr);
+    status = gsl_eigen_gensymm(Mr, Kr, eval, ws);
+    if (status == GSL_SUCCESS) {
+      for (k = 0; k < r; ++k)
+        mu[k] = gsl_vector_get(eval, k);
+      qsort(mu, r, sizeof *mu, cmp_desc);
+      for (int i = 0; i < nwant; ++i)
+        hz[i] = (size_t)i < r && mu[i] > 0.0 ? 1.0 / (2.0 * M_PI * sqrt(mu[i]))
+                                             : NAN;
+    } else {
+      /* K is not positive definite: an unstable equilibrium. With the mass
+       * positive definite, K z = w^2 M z still has real roots; a mode of
+       * negative w^2 diverges instead of vibrating: 0 Hz, and the caller
+       * is told (return 1). */
+      status = gsl_eigen_gensymm(K2, M2, eval, ws);
+      if (status != GSL_SUCCESS) {
+        gsl_matrix_free(K2);
+        gsl_matrix_free(M2);
+        rc = fz_error_set(err, -1,
+                          "the reduced stiffness is not positive definite (an "
+                          "unstable equilibrium) and the mass matrix is "
+                          "singular: no frequencies");
+        goto done;
+      }
+      for (k = 0; k < r; ++k)
+        mu[k] = -gsl_vector_get(eval, k); /* descending w^2 -> ascending */
+      qsort(mu, r, sizeof *mu, cmp_desc);
+      for (int i = 0; i < nwant; ++i) {
+        const double w2 = (size_t)i < r ? -mu[i] : NAN;
+        hz[i] = w2 > 0.0 ? sqrt(w2) / (2.0 * M_PI) : 0.0;
+      }
+      rc = 1;
+    }
+    gsl_matrix_free(K2);
+    gsl_matrix_free(M2);
   }
-  for (k = 0; k < r; ++k)
-    mu[k] = gsl_vector_get(eval, k);
-  qsort(mu, r, sizeof *mu, cmp_desc);
-  for (int i = 0; i < nwant; ++i)
-    hz[i] =
-        (size_t)i < r && mu[i] > 0.0 ? 1.0 / (2.0 * M_PI * sqrt(mu[i])) : NAN;
 done:
   fz_mat_ref_dense_clear(&mref);
   free(nlam);

@@ -893,7 +893,9 @@ static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
     pt.has_support = 1;
   }
   if (want_freq) {
-    if (fz_modal_frequencies(w->m, w->x, FZ_NFREQ, pt.freq, err) < 0) {
+    const int mrc = fz_modal_frequencies(w->m, w->x, FZ_NFREQ, pt.freq, err);
+    pt.unstable = mrc == 1;
+    if (mrc < 0) {
       fz_error_prefix(err, "at theta = %.6g deg: ", theta / DEG);
       return -1;
     }

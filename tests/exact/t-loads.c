@@ -234,6 +234,78 @@ static void follower(void) {
   }
 }
 
+/* The guided beam-column: with the rotation held, the tip's lateral
+ * stiffness under an axial force P (tension > 0) is (P/L) u / (u - tanh u),
+ * or (|P|/L) u / (tan u - u) in compression, u = kL/2 with k as above, over
+ * 1 + P/EA: the support stiffness's kyy; and the lateral natural frequency of a
+ * heavy body 2 moves with its square root. */
+static double guided_lateral(double P) {
+  /* The stretch 1 + P/EA lengthens the moment arms (k) and the deflection
+   * (w' = (1 + eps) theta): the classical value over 1 + P/EA. */
+  const double u = 0.5 * L * sqrt(fabs(P) * (1.0 + P / EA) / EI);
+  return (P > 0 ? P / L * u / (u - tanh(u)) : -P / L * u / (tan(u) - u)) /
+         (1.0 + P / EA);
+}
+
+#define PRELOAD_YAML                                                           \
+  "flexzoo: 1\n"                                                               \
+  "cases:\n"                                                                   \
+  "  - name: leaf\n"                                                           \
+  "    hinge: {plugin: leaf}\n"                                                \
+  "    discretization: {control_points: 16, degree: 5, "                       \
+  "quadrature: 4, knots: graded}\n"                                            \
+  "    drive: {from: 0, to: 1}\n"                                              \
+  "    solver: {tolerance: 1e-12}\n"                                           \
+  "    body2: {mass: 1, inertia: 1}\n"                                         \
+  "    output: {every: 1, quantities: [torque, "                               \
+  "support_stiffness, frequencies]}\n"                                         \
+  "    loads: [%s]\n"
+
+static void preloaded_support(void) {
+  static const double P[] = {4.0, -4.0, -10.0};
+  run r0;
+  double f0 = NAN;
+  char yaml[1024];
+  snprintf(yaml, sizeof yaml, PRELOAD_YAML, "");
+  r0.ok = 0;
+  {
+    fz_scenario *sc = fz_scenario_parse("p.yaml", yaml, strlen(yaml), NULL);
+    memset(&r0, 0, sizeof r0);
+    r0.sc = sc;
+    r0.ok =
+        sc && fz_case_run(&sc->cases[0], reg, "p.yaml", &r0.res, &r0.err) == 0;
+    if (r0.ok)
+      f0 = col(&r0, 0, FZ_Q_FREQUENCIES, 0);
+  }
+  for (size_t i = 0; i < sizeof P / sizeof P[0]; ++i) {
+    char l[64], what[160];
+    run r;
+    fz_scenario *sc;
+    snprintf(l, sizeof l, "{force: [%g, 0]}", P[i]);
+    snprintf(yaml, sizeof yaml, PRELOAD_YAML, l);
+    memset(&r, 0, sizeof r);
+    sc = fz_scenario_parse("p.yaml", yaml, strlen(yaml), &r.err);
+    r.sc = sc;
+    r.ok = sc && fz_case_run(&sc->cases[0], reg, "p.yaml", &r.res, &r.err) == 0;
+    snprintf(what, sizeof what,
+             "axial %g N, rotation held: kyy is the guided beam-column's "
+             "lateral stiffness",
+             P[i]);
+    tap_rel(r.ok ? col(&r, 0, FZ_Q_SUPPORT, 4) : NAN, guided_lateral(P[i]),
+            1e-9, what);
+    snprintf(what, sizeof what,
+             "axial %g N: the lateral frequency of a 1 t body 2 moves as the "
+             "square root of kyy",
+             P[i]);
+    tap_rel(r.ok && r0.ok ? col(&r, 0, FZ_Q_FREQUENCIES, 0) / f0 : NAN,
+            sqrt(guided_lateral(P[i]) / (12.0 * EI / (L * L * L))), 1e-6, what);
+    if (!r.ok)
+      tap_diag("%s", r.err.msg);
+    run_free(&r);
+  }
+  run_free(&r0);
+}
+
 static void errors(void) {
   static const struct {
     const char *loads, *want;
@@ -281,6 +353,7 @@ int main(void) {
   moment();
   guided();
   follower();
+  preloaded_support();
   errors();
   fz_registry_free(reg);
   tap_plan(tap_count_);

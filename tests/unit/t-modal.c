@@ -59,8 +59,13 @@ int main(void) {
     x[i] = 50.0 + 0.97 * (x[i] - 50.0);
   x[n - 3] = 50.0 + 0.97 * (x[n - 3] - 50.0);
   rc = fz_modal_frequencies(m, x, 3, hz, &err);
-  tap_ok(rc < 0, "a compressed state returns an error, not an abort");
-  tap_contains(err.msg, "not positive definite", "the message says why");
+  tap_ok(rc == 1,
+         "a compressed state is reported unstable (1), not an "
+         "error or an abort (%d: %s)",
+         rc, err.msg);
+  tap_ok(hz[0] == 0.0 && isfinite(hz[1]) && hz[1] >= 0.0,
+         "its diverging mode is reported at 0 Hz (%g, %g, %g)", hz[0], hz[1],
+         hz[2]);
 
   free(x);
   fz_model_free(m);
