@@ -454,8 +454,10 @@ ok $? "rerun: a symbolic link in the CSV's place is replaced, its target untouch
 
 # --------------------------------------------------- numerical hygiene ---
 # Natural frequencies at an unstable equilibrium (the probe plugin's
-# parallel leaves, the compressed one buckled): exit 1 with a message,
-# never GSL's abort (exit 134 before).
+# parallel leaves, the compressed one buckled twice within the first 1 deg
+# step, so the determinant's sign is the same at both ends): reported as
+# unstable, its diverging modes at 0 Hz, never GSL's abort (exit 134 once)
+# nor an error.
 scene unstable <<'EOF2'
 flexzoo: 1
 defaults:
@@ -468,9 +470,9 @@ cases:
 EOF2
 FLEXZOO_PLUGIN_PATH=$FLEXZOO_PLUGIN_PATH:$FZ_TOP_BUILDDIR/tests/plugin/probe \
   fz unstable run "$tmp/unstable.yaml" -o "$tmp/unstable"
-[ $rc -eq 1 ] && grep -q "not positive definite" "$tmp/unstable.err" &&
-  grep -q "theta = 1 deg" "$tmp/unstable.err"
-ok $? "frequencies at an unstable equilibrium: exit 1, says where and why (exit $rc)"
+[ $rc -eq 0 ] && grep -q "warning: case 'unstable': the equilibrium at theta = 1 deg is unstable" "$tmp/unstable.err" &&
+  [ "$(sed -n 3p "$tmp/unstable/unstable.csv" | cut -d, -f3)" = 0 ]
+ok $? "frequencies at an unstable equilibrium: a warning saying where, the diverging mode at 0 Hz (exit $rc)"
 diag "$tmp/unstable.err"
 
 # A file that cannot be written whole (the file size limit: write fails
