@@ -121,7 +121,8 @@ dist_scenario_DATA = \
 	share/scenarios/paper.yaml \
 	share/scenarios/reference.yaml \
 	share/scenarios/converged.yaml \
-	share/scenarios/design-notch.yaml
+	share/scenarios/design-notch.yaml \
+	share/scenarios/loaded-cross.yaml
 dist_pkgdata_DATA = share/template/template.c
 # The README's pictures (converged.yaml's fig4-icr-distance.png and
 # design-notch.yaml's fig-shape.png).

@@ -241,7 +241,7 @@ static const fz_quantity_info table[] = {
      {"kxx_N_per_mm", "kxy_N_per_mm", "kxt_N_per_rad", "kyx_N_per_mm",
       "kyy_N_per_mm", "kyt_N_per_rad", "ktx_N", "kty_N", "ktt_Nmm_per_rad",
       "support_min_N_per_mm"},
-     "",
+     "fig-support",
      fill_support,
      0,
      NULL},

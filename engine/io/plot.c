@@ -521,6 +521,63 @@ static void fig_shape(FILE *f, const figure *fig, const plotted *p, size_t n) {
   fputs("unset multiplot\n", f);
 }
 
+/* The support stiffness against the rotation: the translational entries
+ * kxx and kyy and the weakest bearing direction, one colour per case, on
+ * a logarithmic axis (they fall by orders of magnitude as a hinge turns). */
+static void fig_support(FILE *f, const figure *fig, const plotted *p,
+                        size_t n) {
+  int first = 1;
+  static const struct {
+    const char *col, *what;
+    int dt, lw;
+  } curves[] = {{"kxx_N_per_mm", "k_{xx}", 2, 1},
+                {"kyy_N_per_mm", "k_{yy}", 4, 1},
+                {"support_min_N_per_mm", "weakest direction", 1, 3}};
+  (void)fig;
+  fputs("set title \"Support stiffness of body 2 at its reference point "
+        "(rotation held)\"\n"
+        "set xlabel \"relative rotation θ (deg)\"\n"
+        "set ylabel \"stiffness (N/mm)\"\n"
+        "# Bearing stiffnesses fall by orders of magnitude over a stroke: "
+        "log scale\n"
+        "# when all are positive.\n"
+        "kmin = 1e300\n",
+        f);
+  for (size_t i = 0; i < n; ++i)
+    if (has(&p[i], FZ_Q_SUPPORT))
+      fprintf(f,
+              "stats \"../%s.csv\" using \"support_min_N_per_mm\" nooutput\n"
+              "kmin = STATS_min < kmin ? STATS_min : kmin\n",
+              p[i].c->name);
+  fputs("if (kmin > 0) set logscale y\n"
+        "set key inside top right box opaque\n\n",
+        f);
+  /* One colour per case (named once, on its weakest direction), one dash
+   * type per entry (named once, in black). */
+  for (size_t i = 0; i < n; ++i) {
+    if (!has(&p[i], FZ_Q_SUPPORT))
+      continue;
+    for (size_t k = 0; k < sizeof curves / sizeof curves[0]; ++k) {
+      next_element(f, &first);
+      fprintf(f,
+              "\"../%s.csv\" using \"%s\":\"%s\" with lines lt %d dt %d lw %d ",
+              p[i].c->name,
+              p[i].c->drive.kind == FZ_DRIVE_LOAD ? "load_factor" : "theta_deg",
+              curves[k].col, p[i].lt, curves[k].dt, curves[k].lw);
+      if (curves[k].lw == 3)
+        fprintf(f, "title \"%s\" noenhanced", p[i].c->name);
+      else
+        fputs("notitle", f);
+    }
+  }
+  for (size_t k = 0; k < sizeof curves / sizeof curves[0]; ++k) {
+    next_element(f, &first);
+    fprintf(f, "NaN with lines lc rgb \"black\" dt %d lw %d title \"%s\"",
+            curves[k].dt, curves[k].lw, curves[k].what);
+  }
+  fputc('\n', f);
+}
+
 static const figure figures[] = {
     {"fig3-centrodes",
      "# Paper Fig. 3 (above): fixed centrodes c1 (solid) and moving "
@@ -572,6 +629,13 @@ static const figure figures[] = {
      "# coloured by the surface stress, with both bodies' edges and the "
      "fixed centrode.\n",
      640, 560, FZ_Q_SHAPE, fig_shape},
+    {"fig-support",
+     "# Support stiffness of body 2 at its reference point against the "
+     "rotation:\n"
+     "# kxx, kyy and the weakest bearing direction (the smallest eigenvalue "
+     "of\n"
+     "# the symmetric translational block), rotation held, N/mm.\n",
+     900, 600, 0, fig_support},
 };
 #define NFIGURES (sizeof figures / sizeof figures[0])
 

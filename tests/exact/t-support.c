@@ -247,6 +247,49 @@ static void follower(void) {
   run_free(&r);
 }
 
+/* share/scenarios/loaded-cross.yaml runs clean and says what its comments
+ * say. */
+static void loaded_example(void) {
+  char path[4096];
+  fz_error err = {0};
+  const char *top = getenv("FZ_TOP_SRCDIR");
+  fz_scenario *sc;
+  fz_run_result res[3];
+  int ok = 1;
+  snprintf(path, sizeof path, "%s/share/scenarios/loaded-cross.yaml",
+           top && *top ? top : ".");
+  sc = fz_scenario_load(path, &err);
+  memset(res, 0, sizeof res);
+  ok = sc && sc->ncases == 3;
+  for (int k = 0; ok && k < 3; ++k)
+    ok = fz_case_run(&sc->cases[k], reg, path, &res[k], &err) == 0 &&
+         res[k].stats.ncritical == 0 && res[k].nsamples == 31;
+  tap_ok(ok,
+         "loaded-cross.yaml: three cases, 0 to 30 deg, no critical point "
+         "(%s)",
+         err.msg);
+  if (ok) {
+    const fz_quantity_info *kq = fz_quantity_by_bit(FZ_Q_STIFFNESS),
+                           *sq = fz_quantity_by_bit(FZ_Q_SUPPORT);
+    const double k_edge = res[1].samples[30].v[fz_quantity_slot(kq)],
+                 k_pivot = res[2].samples[30].v[fz_quantity_slot(kq)],
+                 k_free = res[0].samples[30].v[fz_quantity_slot(kq)];
+    const double s_edge = res[1].samples[30].v[fz_quantity_slot(sq) + 9],
+                 s_pivot = res[2].samples[30].v[fz_quantity_slot(sq) + 9];
+    tap_ok(k_edge < 0.0 && k_pivot > k_free,
+           "at 30 deg the payload at the edge makes the drive's stiffness "
+           "negative (%.4g), at the pivot larger than unloaded (%.4g > %.4g)",
+           k_edge, k_pivot, k_free);
+    tap_ok(fabs(s_edge - s_pivot) <= 1e-9 * s_edge,
+           "with the rotation held the support stiffness does not depend on "
+           "where the payload hangs (%.12g, %.12g N/mm)",
+           s_edge, s_pivot);
+  }
+  for (int k = 0; k < 3; ++k)
+    fz_run_result_clear(&res[k]);
+  fz_scenario_free(sc);
+}
+
 int main(void) {
   fz_error err = {0};
   reg = fz_registry_new(&err);
@@ -259,6 +302,7 @@ int main(void) {
   consistency();
   differences();
   follower();
+  loaded_example();
   fz_registry_free(reg);
   tap_plan(tap_count_);
   return tap_done();
