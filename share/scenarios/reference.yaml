@@ -50,7 +50,26 @@ defaults:
     to: 90            # final body-2 angle, deg, |to| <= 3600, != from (default 90)
     duration: 10      # s, > 0; time of the whole drive in dynamic mode (default 10)
     profile: ramp     # ramp (constant rate) | smooth (zero rate at the ends) (default ramp)
+    kind: rotation    # rotation: body 2's angle prescribed, translation free (the
+                      # paper); loads are applied at `from` first (continuation in
+                      # a load factor, not output rows), then held | load: no
+                      # drive, body 2 free in x, y, theta; the loads are scaled by
+                      # a load factor walking from `from` to `to` (every and
+                      # solver.max_step in its units); CSV: load_factor, then
+                      # theta_deg (body 2's rotation, a result); torque and
+                      # stiffness do not exist (refused; left out of the default
+                      # quantities); centrodes and the inflection circle by the
+                      # chain rule through dtheta/dload, rows where body 2 does
+                      # not turn left out (quasi-static solver only)
+                      # (default rotation)
   solver:
+    # Every quasi-static path watches the KKT determinant's sign: where it
+    # changes (a critical point: a bifurcation, buckling, or a limit point)
+    # the path stops before it, the point located to the tolerance and
+    # reported on standard error and in CASE.json critical_points
+    # [{kind, load_factor, theta_deg}]; the rows before it are kept (exit 0).
+    # Two critical points within one path step leave the sign as it was:
+    # solver.max_step bounds the step.
     kind: static      # static (quasi-static path following) | dynamic (default static)
     tolerance: 1e-10  # relative Newton tolerance, in (0, 1e-2] (default 1e-10)
     max_iterations: 25  # Newton iterations per step, 1..1000 (default 25)
@@ -63,7 +82,8 @@ defaults:
   output:
     every: 1          # deg between output rows, > 0 (default 1)
     # Non-empty list of: torque, stiffness, fixed_centrode, moving_centrode,
-    # icr_distance, inflection, reference_point, frequencies, stress, shape.
+    # icr_distance, inflection, reference_point, frequencies, stress, shape,
+    # support_stiffness.
     # Default: the first six. Only what is asked for is computed: torque
     # alone needs no path derivatives, the centrodes, icr_distance and
     # stiffness first-order ones, inflection second-order ones; frequencies
@@ -78,7 +98,18 @@ defaults:
     # thickness_mm, stress_top_MPa, stress_bottom_MPa and the surfaces'
     # points xtop_mm .. ybottom_mm; "top" is the left of the beam's
     # direction; rows beam = body1, body2 give each body's edge) and the
-    # figure plots/fig-shape.
+    # figure plots/fig-shape. support_stiffness: body 2's tangent stiffness
+    # at its reference point in the fixed frame, the beams in equilibrium,
+    # the loads' geometric stiffness included (static solver): rows force x,
+    # force y, moment; columns x, y, theta: kxx_N_per_mm, kxy_N_per_mm,
+    # kxt_N_per_rad, kyx_N_per_mm, kyy_N_per_mm, kyt_N_per_rad, ktx_N,
+    # kty_N, ktt_Nmm_per_rad, and support_min_N_per_mm (the smallest
+    # eigenvalue of the symmetric translational block: the weakest bearing
+    # direction with the rotation held); not symmetric under a follower load
+    # (CASE.json support_stiffness.symmetric); figure plots/fig-support.
+    # frequencies include the loads' stiffness (not with a follower: its
+    # eigenproblem is not symmetric); an unstable state is warned about and
+    # its diverging mode reported at 0 Hz.
     quantities: [torque, stiffness, fixed_centrode, moving_centrode,
                  icr_distance, inflection]
     formats: [csv]    # non-empty list of: csv, json (default [csv]); CASE.json
@@ -101,6 +132,18 @@ defaults:
     # mass: 1.2e-5    # t, >= 0; overrides density * width * height * depth
     # inertia: 2.4e-2 # t mm^2 about the frame origin, >= 0; overrides
                       # mass (width^2 + height^2) / 12
+
+  # Constant loads on body 2 (default: none), a list; a case's list replaces
+  # the defaults' whole. Each is a force or a moment:
+  #   - force: [0, -10]   # N, [Fx, Fy]
+  #     at: [150, 0]      # mm, the body-2 point it acts on, in the reference
+  #                       # configuration (default: the body-2 reference point)
+  #     frame: fixed      # fixed: a dead load, constant direction | body: a
+  #                       # follower, turning with body 2 (default fixed)
+  #   - moment: 50        # N mm, counter-clockwise positive
+  # Loads need the quasi-static solver. A preload that buckles the hinge
+  # before the drive starts is an error naming the load factor.
+  loads: []
 
 # Required, non-empty. One entry per simulation.
 cases:
