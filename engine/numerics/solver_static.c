@@ -805,8 +805,11 @@ static void inverse3(const double A[3][3], double B[3][3]) {
 
 static void support(walk *w, double out[9]) {
   const size_t b = w->m->body_off, dr = w->ndof + w->drive_row;
-  const int sweep =
-      w->factor_dist > STALE_UPDATE || w->last_ratio <= REFINE_RATIO;
+  /* Not refined: the LU of derivatives() (at x, or within REUSE_DIST of
+   * it) gives body 2's compliance to 1e-8 (central differences, the notch
+   * hinges the worst); a sweep for each column (2e-9) cost a quarter more
+   * of a converged run. */
+  const int sweep = 0;
   double C[2][2], lam[2], Sbb[2][2], Sbp[2], Spb[2], Spp, S[3][3], T[3][3];
   double *v = w->rhs, *r = w->Fp; /* free after derivatives() */
   const double *t = w->dtan;
