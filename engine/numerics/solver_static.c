@@ -115,6 +115,7 @@ typedef struct walk {
   int load_path;      /* drive.kind load: the parameter is the load factor */
   int watch_critical; /* stop at a change of the determinant's sign */
   int critical;       /* 1: the path met a critical point (stats->critical) */
+  double tan0;        /* the tangent's size at the start (tangent_size) */
 } walk;
 
 /* fmax for a running maximum of magnitudes (acc is never NaN; a NaN v is
@@ -172,6 +173,15 @@ static void kkt_at(walk *w, double p, double *F, const fz_mat_ref *K) {
   } else {
     fz_model_kkt(w->m, w->x, p, F, K);
   }
+}
+
+/* "theta = X deg", or on a load path "load factor X", for messages. */
+static const char *where(const walk *w, double p, char buf[64]) {
+  if (w->load_path)
+    snprintf(buf, 64, "load factor %.10g", p);
+  else
+    snprintf(buf, 64, "theta = %.6g deg", p * (180.0 / M_PI));
+  return buf;
 }
 
 /* Assemble K (and F) at x and factor it. */
@@ -619,6 +629,33 @@ static int check_critical(walk *w, double p0, double p1) {
   return 1;
 }
 
+/* How much the tangent must have grown since the start for a step that
+ * cannot be taken to be a fold of the path (a limit point): there it grows
+ * like the inverse square root of the distance. */
+#define FOLD_GROWTH 1e3
+
+/* The walk cannot step beyond p (state in x): a limit point when the
+ * tangent there has grown without bound or the matrix is singular. Then
+ * stats->critical is filled (located to the smallest step) and 1
+ * returned. */
+static int is_fold(walk *w, double p) {
+  double ts;
+  if (factor_at(w, p, NULL)) {
+    ts = HUGE_VAL;
+  } else {
+    ts = tangent_size(w);
+  }
+  if (!(ts > FOLD_GROWTH * w->tan0))
+    return 0;
+  w->st->ncritical = 1;
+  w->st->critical.kind = FZ_CRITICAL_LIMIT;
+  w->st->critical.parameter = p;
+  w->st->critical.theta = w->x[w->m->body_off + 2];
+  w->critical = 1;
+  w->factor_dist = HUGE_VAL;
+  return 1;
+}
+
 /* Step along the path from *theta to exactly target, adapting *h. */
 static int walk_to(walk *w, double *theta, double target, double *h,
                    double hmax, fz_error *err) {
@@ -712,16 +749,20 @@ static int walk_to(walk *w, double *theta, double target, double *h,
     }
     if (status != NEWTON_OK) {
       const double res = residual(w, th1);
+      char at[64];
       memcpy(w->x, w->xsave, w->N * sizeof *w->x);
       w->st->rejected++;
       *h = 0.5 * step;
+      if (*h < MIN_STEP && is_fold(w, *theta))
+        return 1; /* a limit point: the path stops there (w->critical) */
       if (*h < MIN_STEP)
         return fz_error_set(
             err, -1,
-            "solver failed at theta = %.6g deg (step %.3g deg, %d Newton "
+            "solver failed at %s (step %.3g %s, %d Newton "
             "iterations): last update %.3g, force residual %.3g N, constraint "
             "residual %.3g mm (scaled %.3g); likely cause: %s",
-            th1 / DEG, step / DEG, iters, w->last_update,
+            where(w, th1, at), w->load_path ? step : step / DEG,
+            w->load_path ? "of the load factor" : "deg", iters, w->last_update,
             w->m->stiff * w->res_force, w->res_constraint, res, cause(status));
       /* The next try starts from the saved point with a shorter step:
        * from its tangent (still in w->tan) while the history fills, or
@@ -1105,6 +1146,7 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
     goto done;
   }
   w.sign0 = fz_kkt_det_sign(w.kkt); /* the unloaded hinge is stable */
+  w.tan0 = tangent_size(&w);
   tangent(&w);
   /* Multipliers grow from zero: their size after LAM_FLOOR_ANGLE of drive
    * is the floor of their relative convergence test, as the model's size

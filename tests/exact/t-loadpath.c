@@ -288,6 +288,52 @@ static void allowable(void) {
   run_free(&r);
 }
 
+/* A limit point: the two-flexure cross under a compressive force and a
+ * moment, both growing with the load factor, softens until the path folds
+ * (snap-through under load control). The path stops there, says it is a
+ * limit point, and the place is sharp: a path that ends just short of it
+ * meets nothing, one that goes just beyond stops at the same factor. */
+#define SNAP_YAML                                                              \
+  "flexzoo: 1\n"                                                               \
+  "cases:\n"                                                                   \
+  "  - name: snap\n"                                                           \
+  "    hinge: {plugin: two-flexure-cross}\n"                                   \
+  "    discretization: {control_points: 20, degree: 5, quadrature: 4, "        \
+  "knots: graded}\n"                                                           \
+  "    drive: {kind: load, from: 0, to: %.17g}\n"                              \
+  "    solver: {tolerance: 1e-10}\n"                                           \
+  "    output: {every: %.17g, quantities: [reference_point]}\n"                \
+  "    loads: [{force: [-3, 0]}, {moment: 5}]\n"
+
+static void limit_point(void) {
+  char yaml[1024];
+  run a, b, c;
+  double lc = NAN;
+  snprintf(yaml, sizeof yaml, SNAP_YAML, 1.0, 0.01);
+  run_yaml(&a, yaml);
+  tap_ok(a.ok && a.res.stats.ncritical == 1 &&
+             a.res.stats.critical.kind == FZ_CRITICAL_LIMIT,
+         "the cross under growing compression and moment: a limit point "
+         "(load factor %.10g, theta %.6g deg)",
+         a.res.stats.critical.parameter,
+         a.res.stats.critical.theta * (180.0 / M_PI));
+  if (a.ok && a.res.stats.ncritical)
+    lc = a.res.stats.critical.parameter;
+  snprintf(yaml, sizeof yaml, SNAP_YAML, lc * (1.0 - 1e-6), lc * (1.0 - 1e-6));
+  run_yaml(&b, yaml);
+  tap_ok(b.ok && b.res.stats.ncritical == 0 && b.res.nsamples == 2,
+         "a path ending 1e-6 short of it meets nothing");
+  snprintf(yaml, sizeof yaml, SNAP_YAML, lc * (1.0 + 1e-6), lc * (1.0 + 1e-6));
+  run_yaml(&c, yaml);
+  tap_ok(c.ok && c.res.stats.ncritical == 1 &&
+             fabs(c.res.stats.critical.parameter - lc) <= 1e-9 * lc,
+         "one ending 1e-6 beyond it stops at the same load factor (%.12g)",
+         c.ok ? c.res.stats.critical.parameter : NAN);
+  run_free(&a);
+  run_free(&b);
+  run_free(&c);
+}
+
 static void refusals(void) {
   static const struct {
     const char *extra, *want;
@@ -346,6 +392,7 @@ int main(void) {
   end_loaded(1);
   buckling();
   allowable();
+  limit_point();
   refusals();
   fz_registry_free(reg);
   tap_plan(tap_count_);
