@@ -703,27 +703,28 @@ static int cmd_run(const options *o) {
                   res->stress_ratio_max);
         fputc('\n', stderr);
       }
-      if (solved && res->stats.ncritical) {
-        /* The path stopped short of drive.to: say where and why. */
-        const double at = res->stats.critical.parameter;
+      /* The critical points met: where the path stopped, or those an
+       * arc-length walk passed. */
+      for (int k = 0; solved && k < res->stats.ncritical; ++k) {
+        const double at = res->stats.critical[k].parameter;
+        const char *kind = res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
+                               ? "limit point"
+                               : "bifurcation (buckling)";
+        const char *then =
+            res->stats.passed_critical
+                ? (res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
+                       ? "passed by arc length"
+                       : "the path stays on its branch")
+                : "the path stops there";
         if (res->load_path)
           fprintf(stderr,
                   "flexzoo: case '%s': %s at load factor %.10g (theta = "
-                  "%.6g deg): the path stops there\n",
-                  c->name,
-                  res->stats.critical.kind == FZ_CRITICAL_LIMIT
-                      ? "limit point"
-                      : "bifurcation (buckling)",
-                  at, res->stats.critical.theta * (180.0 / M_PI));
+                  "%.6g deg): %s\n",
+                  c->name, kind, at,
+                  res->stats.critical[k].theta * (180.0 / M_PI), then);
         else
-          fprintf(stderr,
-                  "flexzoo: case '%s': %s at theta = %.10g deg: the path "
-                  "stops there\n",
-                  c->name,
-                  res->stats.critical.kind == FZ_CRITICAL_LIMIT
-                      ? "limit point"
-                      : "bifurcation (buckling)",
-                  at * (180.0 / M_PI));
+          fprintf(stderr, "flexzoo: case '%s': %s at theta = %.10g deg: %s\n",
+                  c->name, kind, at * (180.0 / M_PI), then);
       }
       if (solved && !o->quiet)
         for (int k = 0; k < res->nwarnings; ++k)

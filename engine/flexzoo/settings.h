@@ -92,7 +92,18 @@ typedef struct fz_solver_options {
   double time_step;    /**< dynamic: time step, s (0: duration / 1000) */
   double rho_inf;      /**< dynamic: generalized-alpha spectral radius at
                             infinite frequency, [0, 1] (default 0.8) */
+  int continuation;    /**< enum fz_continuation (static solver) */
 } fz_solver_options;
+
+/** How a quasi-static path meets a limit point. */
+enum fz_continuation {
+  FZ_CONTINUATION_PARAMETER = 0, /**< steps in the drive angle or load
+                                      factor: the path stops at a critical
+                                      point */
+  FZ_CONTINUATION_ARCLENGTH = 1  /**< past a limit point by pseudo-arclength
+                                      steps; bifurcations are reported and
+                                      the path stays on its branch */
+};
 
 /** Rigid body 2 for the dynamic mode and the natural frequencies: a block
  * of the material's density, width x height x section depth, centred on the

@@ -76,14 +76,20 @@ typedef struct fz_solver_stats {
   double time_linear;   /**< s (wall clock) in factorisation and solves */
   double time_derivs;   /**< s (wall clock) in path derivatives */
   size_t bandwidth;     /**< half bandwidth of the ordered KKT matrix */
-  /** A critical point where the path stopped (ncritical 1), else 0. */
+  /** Critical points met, in path order: the path stops at the first
+   * unless it continues by arc length (then limit points are passed and
+   * bifurcations reported while it stays on its branch). */
   int ncritical;
   struct {
-    int kind;           /**< enum fz_critical_kind */
-    double parameter;   /**< drive angle (rad) or load factor there */
-    double theta;       /**< body 2's rotation there, rad */
-  } critical;
+    int kind;         /**< enum fz_critical_kind */
+    double parameter; /**< drive angle (rad) or load factor there */
+    double theta;     /**< body 2's rotation there, rad */
+  } critical[8];
+  int passed_critical; /**< 1: an arc-length walk went on through them */
 } fz_solver_stats;
+
+/** Most critical points recorded along one path. */
+#define FZ_MAX_CRITICAL 8
 
 /** Kinds of critical points of an equilibrium path. */
 enum fz_critical_kind {

@@ -259,19 +259,20 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
             "\"columns\": \"its x, y, rotation\"},\n",
             follower ? "false" : "true");
   }
-  /* Where the path stopped at a critical point (DESIGN.md 6.1). */
+  /* The critical points met (DESIGN.md 6.1): where the path stopped, or,
+   * continued by arc length, those it passed. */
   fputs("  \"critical_points\": [", f);
-  if (res->stats.ncritical) {
+  for (int i = 0; i < res->stats.ncritical; ++i) {
     const int load = res->load_path;
-    fprintf(f, "{\"kind\": \"%s\", \"load_factor\": ",
-            res->stats.critical.kind == FZ_CRITICAL_LIMIT ? "limit point"
-                                                          : "bifurcation");
-    fz_json_number(f, load ? res->stats.critical.parameter
+    fprintf(f, "%s{\"kind\": \"%s\", \"load_factor\": ", i ? ", " : "",
+            res->stats.critical[i].kind == FZ_CRITICAL_LIMIT ? "limit point"
+                                                             : "bifurcation");
+    fz_json_number(f, load ? res->stats.critical[i].parameter
                            : (c->nloads > 0 ? 1.0 : 0.0));
     fputs(", \"theta_deg\": ", f);
-    fz_json_number(
-        f, (load ? res->stats.critical.theta : res->stats.critical.parameter) *
-               (180.0 / M_PI));
+    fz_json_number(f, (load ? res->stats.critical[i].theta
+                            : res->stats.critical[i].parameter) *
+                          (180.0 / M_PI));
     fputc('}', f);
   }
   fputs("],\n", f);

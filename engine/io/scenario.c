@@ -586,6 +586,8 @@ typedef struct sectdef {
 static const char *const knots_words[] = {"uniform", "graded", NULL};
 static const char *const profile_words[] = {"ramp", "smooth", NULL};
 static const char *const drive_kind_words[] = {"rotation", "load", NULL};
+static const char *const continuation_words[] = {"parameter", "arclength",
+                                                 NULL};
 static const char *const kind_words[] = {"static", "dynamic", NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
 
@@ -642,10 +644,12 @@ static const keydef solver_keys[] = {
     {"max_step", K_REAL, OFF(solver.max_step_deg), R_POS, 0, 0, NULL, NULL},
     {"time_step", K_REAL, OFF(solver.time_step), R_POS, 0, 0, NULL, NULL},
     {"rho_inf", K_REAL, OFF(solver.rho_inf), R_CLOSED, 0, 1, NULL, NULL},
+    {"continuation", K_ENUM, OFF(solver.continuation), R_NONE, 0, 0,
+     "continuation", continuation_words},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
 static const char *const solver_names[] = {
-    "kind",    "tolerance", "max_iterations", "max_step", "time_step",
-    "rho_inf", NULL};
+    "kind",      "tolerance", "max_iterations", "max_step",
+    "time_step", "rho_inf",   "continuation",   NULL};
 
 static const keydef body2_keys[] = {
     {"width", K_REAL, OFF(body2.width), R_CLOSED, 0, 1e9, NULL, NULL},

@@ -554,6 +554,17 @@ static int watch_event(walk *w, double theta0, double *theta) {
 
 static int stable_sign(walk *w, double theta, int *sign);
 
+/* Record a critical point (the first FZ_MAX_CRITICAL of a path). */
+static void add_critical(walk *w, int kind, double p, double theta) {
+  fz_solver_stats *st = w->st;
+  if (st->ncritical >= FZ_MAX_CRITICAL)
+    return;
+  st->critical[st->ncritical].kind = kind;
+  st->critical[st->ncritical].parameter = p;
+  st->critical[st->ncritical].theta = theta;
+  ++st->ncritical;
+}
+
 /* Bisections locating a critical point, at most; they stop at the solver's
  * tolerance of the parameter. */
 #define CRITICAL_MAXIT 60
@@ -611,17 +622,28 @@ static int check_critical(walk *w, double p0, double p1) {
     }
   }
   theta_c = x0[w->m->body_off + 2];
-  w->st->ncritical = 1;
-  w->st->critical.parameter = 0.5 * (lo + hi);
-  w->st->critical.theta = theta_c;
   /* A limit point: the tangent grows like 1 / distance (n_near / n_far
    * about d_far / d_near); through a bifurcation it stays bounded. */
   {
     const double d_near = fmax(fabs(0.5 * (lo + hi) - lo), 1e-300);
     const double grow = n_near / n_far;
-    w->st->critical.kind = isfinite(grow) && grow > sqrt(d_far / d_near)
-                               ? FZ_CRITICAL_LIMIT
-                               : FZ_CRITICAL_BIFURCATION;
+    add_critical(w,
+                 isfinite(grow) && grow > sqrt(d_far / d_near)
+                     ? FZ_CRITICAL_LIMIT
+                     : FZ_CRITICAL_BIFURCATION,
+                 0.5 * (lo + hi), theta_c);
+  }
+  if (w->opt->continuation == FZ_CONTINUATION_ARCLENGTH &&
+      w->st->critical[w->st->ncritical - 1].kind == FZ_CRITICAL_BIFURCATION) {
+    /* Reported, and the path stays on its branch: on from the accepted
+     * point, the new sign the reference. */
+    int s2 = w->sign0;
+    memcpy(w->x, x1, N * sizeof *w->x);
+    if (stable_sign(w, p1, &s2) == 0)
+      w->sign0 = s2;
+    w->st->passed_critical = 1;
+    w->factor_dist = HUGE_VAL;
+    return 0;
   }
   memcpy(w->x, w->xsave, N * sizeof *w->x);
   w->factor_dist = HUGE_VAL;
@@ -647,10 +669,7 @@ static int is_fold(walk *w, double p) {
   }
   if (!(ts > FOLD_GROWTH * w->tan0))
     return 0;
-  w->st->ncritical = 1;
-  w->st->critical.kind = FZ_CRITICAL_LIMIT;
-  w->st->critical.parameter = p;
-  w->st->critical.theta = w->x[w->m->body_off + 2];
+  add_critical(w, FZ_CRITICAL_LIMIT, p, w->x[w->m->body_off + 2]);
   w->critical = 1;
   w->factor_dist = HUGE_VAL;
   return 1;
@@ -950,6 +969,279 @@ static int emit(walk *w, double theta, int order, fz_path_fn fn, void *ctx,
   return fz_path_point_emit(&pt, fn, ctx, err);
 }
 
+/* ------------------------------------------------- arc-length walk --- */
+
+/* Arc-length steps at most, and the corrector's iterations. */
+#define ARC_MAXSTEPS 200000
+#define ARC_MAXIT 12
+
+/* Weighted dot product of the arc length: positions over the model's
+ * size, body 2's angle in rad, the parameter as it is; multipliers out. */
+static double arc_dot(const walk *w, const double *a, double ap,
+                      const double *b, double bp) {
+  const fz_model *m = w->m;
+  const size_t rot = m->body_off + 2;
+  double s = ap * bp;
+  for (size_t i = 0; i < w->ndof; ++i)
+    s += a[i] * b[i] * (i == rot ? 1.0 : 1.0 / (m->lscale * m->lscale));
+  return s;
+}
+
+/* The unit tangent (tx, tp) at the factorised x: K t = -F_p, (t, 1)
+ * normalised, oriented along (ox, op) when given. */
+static void arc_tangent(walk *w, double *tx, double *tp, const double *ox,
+                        double op) {
+  double n;
+  drive_rhs(w, tx);
+  fz_kkt_solve(w->kkt, tx);
+  *tp = 1.0;
+  n = sqrt(arc_dot(w, tx, *tp, tx, *tp));
+  for (size_t i = 0; i < w->N; ++i)
+    tx[i] /= n;
+  *tp /= n;
+  if (ox && arc_dot(w, tx, *tp, ox, op) < 0.0) {
+    for (size_t i = 0; i < w->N; ++i)
+      tx[i] = -tx[i];
+    *tp = -*tp;
+  }
+}
+
+/* Newton at the fixed parameter v from x interpolated between the states
+ * (x0, p0) and (x1, p1), then the output point there. x is restored to x1
+ * after. */
+static int arc_emit(walk *w, double v, const double *x0, double p0,
+                    const double *x1, double p1, int order, fz_path_fn fn,
+                    void *ctx, fz_error *err) {
+  const double f = p1 != p0 ? (v - p0) / (p1 - p0) : 1.0;
+  int iters, rc;
+  char at[64];
+  for (size_t i = 0; i < w->N; ++i)
+    w->x[i] = x0[i] + f * (x1[i] - x0[i]);
+  if (newton(w, v, &iters) != NEWTON_OK)
+    return fz_error_set(err, -1,
+                        "arc length: no equilibrium at the output point %s "
+                        "(scaled residual %.2e)",
+                        where(w, v, at), residual(w, v));
+  w->last_iters = iters;
+  rc = emit(w, v, order, fn, ctx, err);
+  memcpy(w->x, x1, w->N * sizeof *w->x);
+  w->factor_dist = HUGE_VAL;
+  return rc;
+}
+
+/* The corrector of an arc-length step of length ds from (x0, p0) along the
+ * unit tangent (ox, op): Newton on F = 0 and on the hyperplane through the
+ * predicted point orthogonal to the tangent, bordered by block elimination
+ * with the LU of K. On success x and *p are the new point. xp, y1, y2:
+ * scratch of N. */
+static int arc_correct(walk *w, const double *x0, double p0, const double *ox,
+                       double op, double ds, double *xp, double *y1, double *y2,
+                       double *p, int *iters) {
+  const size_t N = w->N;
+  double pnew = p0 + ds * op;
+  for (size_t i = 0; i < N; ++i)
+    w->x[i] = xp[i] = x0[i] + ds * ox[i];
+  *iters = 0;
+  for (int it = 0; it < ARC_MAXIT; ++it) {
+    double a_y1, a_y2, dp, nrm, g;
+    ++*iters;
+    w->st->iterations++;
+    if (factor_at(w, pnew, w->F) || !all_finite(w->F, N))
+      return 0;
+    /* y2 = K^-1 F, y1 = K^-1 F_p (drive_rhs is -F_p). */
+    memcpy(y2, w->F, N * sizeof *y2);
+    fz_kkt_solve(w->kkt, y2);
+    drive_rhs(w, y1);
+    for (size_t i = 0; i < N; ++i)
+      y1[i] = -y1[i];
+    fz_kkt_solve(w->kkt, y1);
+    g = arc_dot(w, ox, op, w->x, pnew) - arc_dot(w, ox, op, xp, p0 + ds * op);
+    a_y1 = arc_dot(w, ox, 0.0, y1, 0.0);
+    a_y2 = arc_dot(w, ox, 0.0, y2, 0.0);
+    dp = (a_y2 - g) / (op - a_y1);
+    for (size_t i = 0; i < N; ++i) {
+      w->dx[i] = -y2[i] - dp * y1[i];
+      w->x[i] += w->dx[i];
+    }
+    pnew += dp;
+    nrm = fmax(update_norm(w, w->dx, w->x), fabs(dp) / fmax(1.0, fabs(pnew)));
+    if (!isfinite(nrm))
+      return 0;
+    if (nrm <= w->opt->tolerance) {
+      *p = pnew;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+/* A fold between the arc-length points at s = 0 (x0, p0, tangent (ox, op))
+ * and s = ds (tangent's parameter part tp1 of the other sign): the zero of
+ * the tangent's parameter part along the arc, by the secant method with a
+ * corrector at every trial; its parameter and body 2's angle. x is left at
+ * the last trial (the caller restores it). */
+static void arc_fold(walk *w, const double *x0, double p0, const double *ox,
+                     double op, double ds, double tp1, double *xp, double *y1,
+                     double *y2, double *tx, double *pf, double *thf) {
+  double sa = 0.0, ta = op, sb = ds, tb = tp1, pbest = p0 + 0.5 * ds * op;
+  *thf = w->x[w->m->body_off + 2];
+  for (int it = 0; it < 40; ++it) {
+    const double sc = sa - ta * (sb - sa) / (tb - ta);
+    double pc, tc;
+    int iters;
+    if (!(sc > fmin(sa, sb) && sc < fmax(sa, sb)) ||
+        !arc_correct(w, x0, p0, ox, op, sc, xp, y1, y2, &pc, &iters) ||
+        factor_at(w, pc, NULL))
+      break;
+    arc_tangent(w, tx, &tc, ox, op);
+    pbest = pc;
+    *thf = w->x[w->m->body_off + 2];
+    if (fabs(sb - sa) <= w->opt->tolerance * ds || tc == 0.0)
+      break;
+    if ((tc > 0.0) == (ta > 0.0))
+      sa = sc, ta = tc;
+    else
+      sb = sc, tb = tc;
+  }
+  *pf = pbest;
+}
+
+/* From the last accepted point *p (state in x), just short of a limit
+ * point, on by pseudo-arclength steps: predictor along the unit tangent,
+ * corrector on the hyperplane orthogonal to it (bordered by block
+ * elimination with the LU of K), until the parameter passes @p to going
+ * forward. Output points where the parameter crosses the output grid, in
+ * either direction (the rows' first column is then not monotone); folds
+ * passed and bifurcations met are recorded. Returns 0 or < 0. */
+static int arclength_walk(walk *w, double *p, double from, double to,
+                          double every, double dir, int order, fz_path_fn fn,
+                          void *ctx, fz_error *err) {
+  const size_t N = w->N;
+  double *tx = calloc(6 * N, sizeof *tx), *ox, *x0, *xp, *y1, *y2;
+  double tp, otp, ds = 0.25 * every, pcur = *p;
+  int sign = w->sign0, rc = 0;
+  char at[64];
+  if (!tx)
+    return fz_error_set(err, -1, "out of memory for the arc-length walk");
+  ox = tx + N;
+  x0 = tx + 2 * N;
+  xp = tx + 3 * N;
+  y1 = tx + 4 * N;
+  y2 = tx + 5 * N;
+  w->st->passed_critical = 1;
+  if (factor_at(w, pcur, NULL)) {
+    rc = fz_error_set(err, -1, "arc length: the KKT matrix is singular at %s",
+                      where(w, pcur, at));
+    goto done;
+  }
+  arc_tangent(w, tx, &tp, NULL, 0.0);
+  if (tp * dir < 0.0) { /* start forward */
+    for (size_t i = 0; i < N; ++i)
+      tx[i] = -tx[i];
+    tp = -tp;
+  }
+  for (long step = 0; step < ARC_MAXSTEPS; ++step) {
+    double pnew = pcur;
+    int ok, iters = 0;
+    memcpy(x0, w->x, N * sizeof *x0);
+    memcpy(ox, tx, N * sizeof *ox);
+    otp = tp;
+    ok = arc_correct(w, x0, pcur, ox, otp, ds, xp, y1, y2, &pnew, &iters);
+    if (!ok) {
+      memcpy(w->x, x0, N * sizeof *w->x);
+      ds *= 0.5;
+      w->st->rejected++;
+      if (ds < 1e-12 * every) {
+        rc = fz_error_set(err, -1,
+                          "arc length: the corrector fails beyond %s even "
+                          "with the smallest step (scaled residual %.2e)",
+                          where(w, pcur, at), residual(w, pcur));
+        goto done;
+      }
+      continue;
+    }
+    w->st->steps++;
+    /* The new tangent, oriented along the old one. */
+    if (factor_at(w, pnew, NULL)) {
+      rc = fz_error_set(err, -1, "arc length: the KKT matrix is singular at %s",
+                        where(w, pnew, at));
+      goto done;
+    }
+    arc_tangent(w, tx, &tp, ox, otp);
+    {
+      const int s1 = fz_kkt_det_sign(w->kkt);
+      if (otp * tp < 0.0) {
+        /* The parameter turned: a fold between the two points, located
+         * along the arc; then back to the new point and its tangent. */
+        const fz_solver_stats *st = w->st;
+        double pf, thf;
+        memcpy(w->Fm, w->x, N * sizeof *w->Fm);
+        {
+          double *tsave = w->Fp;
+          memcpy(tsave, tx, N * sizeof *tsave);
+          arc_fold(w, x0, pcur, ox, otp, ds, tp, xp, y1, y2, tx, &pf, &thf);
+          memcpy(tx, tsave, N * sizeof *tx);
+        }
+        memcpy(w->x, w->Fm, N * sizeof *w->x);
+        if (factor_at(w, pnew, NULL)) {
+          rc = fz_error_set(err, -1,
+                            "arc length: the KKT matrix is singular at %s",
+                            where(w, pnew, at));
+          goto done;
+        }
+        /* (The fold the walk started at is recorded already.) */
+        if (!(st->ncritical > 0 &&
+              st->critical[st->ncritical - 1].kind == FZ_CRITICAL_LIMIT &&
+              fabs(st->critical[st->ncritical - 1].parameter - pf) <=
+                  1e-6 * fmax(1.0, fabs(pf))))
+          add_critical(w, FZ_CRITICAL_LIMIT, pf, thf);
+      } else if (s1 != sign) {
+        add_critical(w, FZ_CRITICAL_BIFURCATION, 0.5 * (pcur + pnew),
+                     w->x[w->m->body_off + 2]);
+      }
+      sign = s1;
+    }
+    /* Output points crossed, either way; the end, going forward. */
+    {
+      const double lo = fmin(pcur, pnew), hi = fmax(pcur, pnew);
+      const int forward = tp * dir > 0.0;
+      const double kmin = ceil((lo - from) * dir / every - 1e-9),
+                   kmax = floor((hi - from) * dir / every + 1e-9);
+      const int ends = forward && (to - lo) * (to - hi) <= 0.0;
+      memcpy(xp, w->x, N * sizeof *xp); /* the state at pnew */
+      for (double k = dir > 0 ? kmin : kmax; dir > 0 ? k <= kmax : k >= kmin;
+           k += dir > 0 ? 1.0 : -1.0) {
+        const double v = from + dir * k * every;
+        if ((v - pcur) * (v - pnew) > 0.0 || v == pcur ||
+            dir * (v - to) > 1e-9 * every ||
+            (ends && fabs(v - to) <= 1e-9 * every))
+          continue; /* (the end is emitted below) */
+        if ((rc = arc_emit(w, v, x0, pcur, xp, pnew, order, fn, ctx, err)) < 0)
+          goto done;
+      }
+      if (ends) {
+        if ((rc = arc_emit(w, to, x0, pcur, xp, pnew, order, fn, ctx, err)) < 0)
+          goto done;
+        *p = to;
+        rc = 0;
+        goto done;
+      }
+    }
+    pcur = pnew;
+    if (iters <= 3)
+      ds = fmin(1.5 * ds, every);
+    else if (iters > 6)
+      ds *= 0.5;
+  }
+  rc = fz_error_set(err, -1,
+                    "arc length: the path did not come back to %s within %d "
+                    "steps",
+                    where(w, to, at), ARC_MAXSTEPS);
+done:
+  free(tx);
+  return rc;
+}
+
 /* ------------------------------------------------------------ preload --- */
 
 /* Load factor steps: the first, the smallest, and how many Newton
@@ -1186,6 +1478,15 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
       target = to;
     if ((rc = walk_to(&w, &theta, target, &h, hmax, err)) < 0)
       goto done;
+    if (w.critical && opt->continuation == FZ_CONTINUATION_ARCLENGTH &&
+        stats->critical[stats->ncritical - 1].kind == FZ_CRITICAL_LIMIT) {
+      /* Past the fold by arc length, to the end of the path. */
+      w.critical = 0;
+      if ((rc = arclength_walk(&w, &theta, from, to, every, dir, order, fn, ctx,
+                               err)) < 0)
+        goto done;
+      break;
+    }
     if (w.critical)
       break; /* the path ends before its critical point */
     if ((rc = emit(&w, theta, order, fn, ctx, err)) < 0)

@@ -250,10 +250,10 @@ static void buckling(void) {
                "    output: {every: 0.05, quantities: [reference_point]}\n"
                "    loads: [{force: [-5, 0]}]\n");
   tap_ok(r.ok && r.res.stats.ncritical == 1 &&
-             r.res.stats.critical.kind == FZ_CRITICAL_BIFURCATION,
+             r.res.stats.critical[0].kind == FZ_CRITICAL_BIFURCATION,
          "5 N of axial compression on the free leaf: a bifurcation on the "
          "path");
-  tap_rel(r.ok ? 5.0 * r.res.stats.critical.parameter : NAN, Pc, 1e-8,
+  tap_rel(r.ok ? 5.0 * r.res.stats.critical[0].parameter : NAN, Pc, 1e-8,
           "located at the cantilever's Euler load pi^2 EI/(4 L^2) "
           "(extensible)");
   tap_ok(r.ok && r.res.nsamples == 14 &&
@@ -312,13 +312,13 @@ static void limit_point(void) {
   snprintf(yaml, sizeof yaml, SNAP_YAML, 1.0, 0.01);
   run_yaml(&a, yaml);
   tap_ok(a.ok && a.res.stats.ncritical == 1 &&
-             a.res.stats.critical.kind == FZ_CRITICAL_LIMIT,
+             a.res.stats.critical[0].kind == FZ_CRITICAL_LIMIT,
          "the cross under growing compression and moment: a limit point "
          "(load factor %.10g, theta %.6g deg)",
-         a.res.stats.critical.parameter,
-         a.res.stats.critical.theta * (180.0 / M_PI));
+         a.res.stats.critical[0].parameter,
+         a.res.stats.critical[0].theta * (180.0 / M_PI));
   if (a.ok && a.res.stats.ncritical)
-    lc = a.res.stats.critical.parameter;
+    lc = a.res.stats.critical[0].parameter;
   snprintf(yaml, sizeof yaml, SNAP_YAML, lc * (1.0 - 1e-6), lc * (1.0 - 1e-6));
   run_yaml(&b, yaml);
   tap_ok(b.ok && b.res.stats.ncritical == 0 && b.res.nsamples == 2,
@@ -326,12 +326,101 @@ static void limit_point(void) {
   snprintf(yaml, sizeof yaml, SNAP_YAML, lc * (1.0 + 1e-6), lc * (1.0 + 1e-6));
   run_yaml(&c, yaml);
   tap_ok(c.ok && c.res.stats.ncritical == 1 &&
-             fabs(c.res.stats.critical.parameter - lc) <= 1e-9 * lc,
+             fabs(c.res.stats.critical[0].parameter - lc) <= 1e-9 * lc,
          "one ending 1e-6 beyond it stops at the same load factor (%.12g)",
-         c.ok ? c.res.stats.critical.parameter : NAN);
+         c.ok ? c.res.stats.critical[0].parameter : NAN);
   run_free(&a);
   run_free(&b);
   run_free(&c);
+}
+
+/* solver.continuation: arclength carries the snapping cross past both folds
+ * of its S-shaped path to load factor 1; the equilibrium it ends on is the
+ * one a rotation-driven path under the same (full) loads finds where its
+ * torque vanishes. The buckling column goes on straight past its
+ * bifurcation, reported, on its own branch. */
+#define SNAP_ARC_YAML                                                          \
+  "flexzoo: 1\n"                                                               \
+  "cases:\n"                                                                   \
+  "  - name: snap\n"                                                           \
+  "    hinge: {plugin: two-flexure-cross}\n"                                   \
+  "    discretization: {control_points: 20, degree: 5, quadrature: 4, "        \
+  "knots: graded}\n"                                                           \
+  "    drive: {kind: load, from: 0, to: 1}\n"                                  \
+  "    solver: {tolerance: 1e-10, continuation: arclength}\n"                  \
+  "    output: {every: %.17g, quantities: [reference_point]}\n"                \
+  "    loads: [{force: [-3, 0]}, {moment: 5}]\n"
+
+static void arclength(void) {
+  char yaml[1024];
+  run a, b, r, col;
+  double th1 = NAN;
+  snprintf(yaml, sizeof yaml, SNAP_ARC_YAML, 0.02);
+  run_yaml(&a, yaml);
+  snprintf(yaml, sizeof yaml, SNAP_ARC_YAML, 0.005);
+  run_yaml(&b, yaml);
+  tap_ok(a.ok && a.res.stats.ncritical == 2 &&
+             a.res.stats.critical[0].kind == FZ_CRITICAL_LIMIT &&
+             a.res.stats.critical[1].kind == FZ_CRITICAL_LIMIT &&
+             a.res.stats.critical[1].parameter <
+                 a.res.stats.critical[0].parameter &&
+             a.res.nsamples > 0 &&
+             a.res.samples[a.res.nsamples - 1].load_factor == 1.0,
+         "arc length: the snapping cross passes two folds (load factor %.10g "
+         "up, %.10g down) and reaches 1",
+         a.ok ? a.res.stats.critical[0].parameter : NAN,
+         a.ok && a.res.stats.ncritical > 1 ? a.res.stats.critical[1].parameter
+                                           : NAN);
+  tap_ok(a.ok && b.ok && b.res.stats.ncritical == 2 &&
+             fabs(a.res.stats.critical[1].parameter -
+                  b.res.stats.critical[1].parameter) <= 1e-9,
+         "the fold passed by arc length is located independently of the "
+         "output spacing (%.12g, %.12g)",
+         a.ok ? a.res.stats.critical[1].parameter : NAN,
+         b.ok && b.res.stats.ncritical > 1 ? b.res.stats.critical[1].parameter
+                                           : NAN);
+  if (a.ok && a.res.nsamples)
+    th1 = a.res.samples[a.res.nsamples - 1].theta_deg;
+  snprintf(yaml, sizeof yaml,
+           "flexzoo: 1\n"
+           "cases:\n"
+           "  - name: rot\n"
+           "    hinge: {plugin: two-flexure-cross}\n"
+           "    discretization: {control_points: 20, degree: 5, quadrature: "
+           "4, knots: graded}\n"
+           "    drive: {from: 0, to: %.17g}\n"
+           "    solver: {tolerance: 1e-10}\n"
+           "    output: {every: %.17g, quantities: [torque, stiffness]}\n"
+           "    loads: [{force: [-3, 0]}, {moment: 5}]\n",
+           th1, th1);
+  run_yaml(&r, yaml);
+  tap_ok(r.ok && r.res.nsamples == 2 &&
+             fabs(r.res.samples[1].v[0]) <=
+                 1e-6 * fabs(r.res.samples[1].v[1]) * (M_PI / 180.0),
+         "the rotation-driven path under the full loads needs no torque at "
+         "the %.9g deg the arc length ends at (T = %.3g N mm)",
+         th1, r.ok && r.res.nsamples == 2 ? r.res.samples[1].v[0] : NAN);
+  run_yaml(&col, "flexzoo: 1\n"
+                 "cases:\n"
+                 "  - name: column\n"
+                 "    hinge: {plugin: leaf}\n"
+                 "    discretization: {control_points: 16, degree: 5, "
+                 "quadrature: 4, knots: graded}\n"
+                 "    drive: {kind: load, from: 0, to: 1}\n"
+                 "    solver: {tolerance: 1e-12, continuation: arclength}\n"
+                 "    output: {every: 0.05, quantities: [reference_point]}\n"
+                 "    loads: [{force: [-5, 0]}]\n");
+  tap_ok(col.ok && col.res.stats.ncritical == 1 &&
+             col.res.stats.critical[0].kind == FZ_CRITICAL_BIFURCATION &&
+             col.res.nsamples == 21 &&
+             fabs(col.res.samples[20].theta_deg) < 1e-9,
+         "arc length: the column's bifurcation is reported and the path stays "
+         "on its straight branch to load factor 1 (%zu rows)",
+         col.ok ? col.res.nsamples : 0);
+  run_free(&a);
+  run_free(&b);
+  run_free(&r);
+  run_free(&col);
 }
 
 static void refusals(void) {
@@ -393,6 +482,7 @@ int main(void) {
   buckling();
   allowable();
   limit_point();
+  arclength();
   refusals();
   fz_registry_free(reg);
   tap_plan(tap_count_);
