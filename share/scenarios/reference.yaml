@@ -71,6 +71,12 @@ defaults:
     # Two critical points within one path step leave the sign as it was:
     # solver.max_step bounds the step.
     kind: static      # static (quasi-static path following) | dynamic (default static)
+    continuation: parameter  # parameter: steps in the drive angle or load
+                      # factor, the path stops at a critical point | arclength:
+                      # past limit points by pseudo-arclength steps (rows where
+                      # the parameter crosses the output grid, in either
+                      # direction), bifurcations reported while the path stays
+                      # on its branch (default parameter)
     tolerance: 1e-10  # relative Newton tolerance, in (0, 1e-2] (default 1e-10)
     max_iterations: 25  # Newton iterations per step, 1..1000 (default 25)
     max_step: 5       # static: largest path step, deg, > 0 (default 5)
