@@ -29,7 +29,8 @@ lib_LTLIBRARIES = libflexzoo.la
 libflexzoo_core_la_SOURCES = \
 	engine/version.c \
 	engine/registry.c \
-	engine/run.c \
+	engine/run.c engine/run_internal.h \
+	engine/accuracy.c \
 	engine/quantity.c \
 	engine/util/cputime.c engine/util/cputime.h \
 	engine/util/error_util.c engine/util/error_util.h \
@@ -200,6 +201,11 @@ TESTS += tests/exact/t-support
 check_PROGRAMS += tests/exact/t-loadpath
 tests_exact_t_loadpath_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-loadpath
+# Accuracy by request: the chosen discretisation's true error and estimate.
+check_PROGRAMS += tests/exact/t-accuracy
+tests_exact_t_accuracy_SOURCES = tests/exact/t-accuracy.c tests/exact.c tests/exact.h
+tests_exact_t_accuracy_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-accuracy
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).

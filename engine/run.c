@@ -11,6 +11,7 @@
 #include <flexzoo/model.h>
 #include <flexzoo/run.h>
 
+#include "run_internal.h"
 #include "util/cputime.h"
 #include "util/error_util.h"
 
@@ -312,6 +313,12 @@ static void check_slender(fz_run_result *res, const fz_model *m) {
   }
 }
 
+/* Mass matrices exist only where they are needed. */
+static int needs_mass(const fz_case *c) {
+  return c->solver.kind == FZ_SOLVER_DYNAMIC ||
+         fz_quantities_need_modes(c->output.quantities);
+}
+
 /* The allowable stress reached: g = strain / allowable strain - 1. */
 typedef struct yield_ctx {
   double allow; /* allowable strain: yield / (safety factor E) */
@@ -387,21 +394,7 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
 
   t0 = fz_threadtime();
   w0 = fz_walltime();
-  m = fz_model_new(pe->type, res->params, &c->material, c->depth, &c->disc,
-                   err);
-  if (m && c->nloads > 0 &&
-      fz_model_set_loads(m, c->loads, c->nloads, err) < 0) {
-    fz_model_free(m);
-    m = NULL;
-  }
-  /* Mass matrices exist only where they are needed. */
-  if (m &&
-      (c->solver.kind == FZ_SOLVER_DYNAMIC ||
-       fz_quantities_need_modes(c->output.quantities)) &&
-      fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
-    fz_model_free(m);
-    m = NULL;
-  }
+  m = fz_case_model(c, pe->type, res->params, &c->disc, needs_mass(c), err);
   res->time_build = fz_threadtime() - t0;
   res->wall_build = fz_walltime() - w0;
   if (!m) {
@@ -429,18 +422,78 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   res->order = fz_quantities_order(c->output.quantities);
   res->dynamic = c->solver.kind == FZ_SOLVER_DYNAMIC;
   res->load_path = c->drive.kind == FZ_DRIVE_LOAD;
-  if (res->load_path && fz_model_release_rotation(m) < 0) {
-    fz_model_free(m);
-    fz_error_set(err, -1, "%.512s: case '%s': body 2 cannot be freed", file,
-                 c->name);
-    return NULL;
-  }
   res->nconstraints = fz_model_nconstraints(m);
   return m;
 }
 
+fz_model *fz_case_model(const fz_case *c, const fz_hinge_type *type,
+                        const double *params, const fz_discretization *d,
+                        int with_mass, fz_error *err) {
+  fz_model *m = fz_model_new(type, params, &c->material, c->depth, d, err);
+  if (m && c->nloads > 0 &&
+      fz_model_set_loads(m, c->loads, c->nloads, err) < 0) {
+    fz_model_free(m);
+    return NULL;
+  }
+  if (m && with_mass &&
+      fz_model_set_mass(m, c->material.density, &c->body2, err) < 0) {
+    fz_model_free(m);
+    return NULL;
+  }
+  if (m && c->drive.kind == FZ_DRIVE_LOAD && fz_model_release_rotation(m) < 0) {
+    fz_model_free(m);
+    fz_error_set(err, -1, "body 2 cannot be freed");
+    return NULL;
+  }
+  return m;
+}
+
+static int case_solve_at(const fz_case *c, fz_model *m, const char *file,
+                         fz_run_result *res, fz_error *err);
+
 int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
                   fz_run_result *res, fz_error *err) {
+  fz_discretization d = c->disc;
+  fz_model *own = NULL;
+  int rc;
+  if (d.accuracy > 0.0 || d.estimate) {
+    /* The discretisation's error from quasi-static trial paths (order 0),
+     * before the answer's run, whose rows may be streamed: for an adaptive
+     * case they choose the control points, and the answer is run there. */
+    const double t0 = fz_threadtime();
+    if (fz_case_accuracy(c, res->type, res->params, &d, d.accuracy > 0.0,
+                         &res->accuracy, err) < 0) {
+      fz_error_prefix(err, "%.512s: case '%s': error estimate: ", file,
+                      c->name);
+      return -1;
+    }
+    res->accuracy.done = 1;
+    if (d.accuracy > 0.0) {
+      if (!(own = fz_case_model(c, res->type, res->params, &d, needs_mass(c),
+                                err))) {
+        fz_error_prefix(err, "%.512s: case '%s': ", file, c->name);
+        return -1;
+      }
+      m = own;
+      res->ndof = fz_model_ndof(m);
+      res->nconstraints = fz_model_nconstraints(m);
+      if (!res->accuracy.reached)
+        warn(res, "accuracy",
+             "the accuracy %g was not reached: the estimate is %.2g (torque) "
+             "and %.2g (position) at %d control points per beam, the most "
+             "the search tries",
+             d.accuracy, res->accuracy.torque_rel, res->accuracy.position_rel,
+             res->accuracy.control_points);
+    }
+    res->time_build += fz_threadtime() - t0;
+  }
+  rc = case_solve_at(c, m, file, res, err);
+  fz_model_free(own);
+  return rc;
+}
+
+static int case_solve_at(const fz_case *c, fz_model *m, const char *file,
+                         fz_run_result *res, fz_error *err) {
   const int flags =
       res->order |
       (fz_quantities_need_modes(c->output.quantities) ? FZ_PATH_FREQUENCIES

@@ -49,6 +49,25 @@ tap_ok(int cond, const char *fmt, ...) {
   return cond;
 }
 
+/* A check known not to hold yet: "not ok ... # TODO why" (an expected
+ * failure, XFAIL); once it holds it is reported as an unexpected pass
+ * (XPASS), which fails the suite, so that the TODO goes. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static inline int
+tap_todo(int cond, const char *why, const char *fmt, ...) {
+  va_list ap;
+  ++tap_count_;
+  printf("%s %d - ", cond ? "ok" : "not ok", tap_count_);
+  va_start(ap, fmt);
+  vprintf(fmt, ap);
+  va_end(ap);
+  printf(" # TODO %s\n", why);
+  fflush(stdout);
+  return cond;
+}
+
 /* |got - want| <= rtol * |want| (and finite). */
 static inline int tap_rel(double got, double want, double rtol,
                           const char *what) {

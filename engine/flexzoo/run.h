@@ -58,6 +58,26 @@ typedef struct fz_process_times {
                             program and its libraries included */
 } fz_process_times;
 
+/** The discretisation error (DESIGN.md 6.3): estimated, and for an
+ * adaptive case the control points chosen. */
+typedef struct fz_accuracy {
+  int done;            /**< 1: estimated (accuracy or estimate asked) */
+  double target;       /**< discretization.accuracy (0: estimate only) */
+  int reached;         /**< the target met (always 1 for an estimate) */
+  int control_points;  /**< per beam, of the answer */
+  double torque_rel;   /**< estimated error of the answer's torque, relative
+                            to its largest magnitude on the path */
+  double position_rel; /**< of body 2's point, relative to the hinge's
+                            length */
+  double rate;         /**< observed convergence rate (2^-rate per doubling) */
+  const char *method;
+  double cost_s;       /**< s CPU of the trial runs */
+  int levels;          /**< trial runs */
+  int level_cp[16];
+  double level_torque[16], level_position[16]; /**< differences between
+                                                     successive levels */
+} fz_accuracy;
+
 /** Everything a case run produced. */
 typedef struct fz_run_result {
   fz_sample *samples;
@@ -97,6 +117,7 @@ typedef struct fz_run_result {
   double allowable_load_factor; /**< the same on a load path (NaN: not) */
   double stress_ratio_max;
   int load_path; /**< drive.kind load */
+  fz_accuracy accuracy; /**< discretization.accuracy or estimate */
   /** Validity warnings, once each (DESIGN.md §6.3). */
   int nwarnings;
   char warnings[FZ_MAX_WARNINGS][256];

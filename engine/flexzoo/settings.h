@@ -42,6 +42,10 @@ typedef struct fz_discretization {
   int membrane_quadrature; /**< Gauss points per span for the axial strain
                                 term, 0: the same as quadrature (reduced
                                 integration against membrane locking) */
+  double accuracy; /**< > 0: the control points are chosen until the error
+                        estimate is below this (DESIGN.md 6.3); then
+                        control_points is where the search starts */
+  int estimate;    /**< with fixed control points: estimate the error */
 } fz_discretization;
 
 /** Drive profiles. */

@@ -259,6 +259,38 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
             "\"columns\": \"its x, y, rotation\"},\n",
             follower ? "false" : "true");
   }
+  if (res->accuracy.done) {
+    /* The discretisation's error (DESIGN.md 6.3) and how it was found. */
+    const fz_accuracy *a = &res->accuracy;
+    fputs("  \"error_estimate\": {\"torque_rel\": ", f);
+    fz_json_number(f, a->torque_rel);
+    fputs(", \"position_rel\": ", f);
+    fz_json_number(f, a->position_rel);
+    fputs(", \"method\": ", f);
+    fz_json_string(f, a->method ? a->method : "");
+    fprintf(f, ", \"control_points\": %d, ", a->control_points);
+    if (a->target > 0.0) {
+      fputs("\"accuracy\": ", f);
+      fz_json_number(f, a->target);
+      fprintf(f, ", \"reached\": %s, ", a->reached ? "true" : "false");
+    }
+    fputs("\"rate\": ", f);
+    fz_json_number(f, a->rate);
+    fputs(", \"trials\": [", f);
+    for (int i = 0; i < a->levels; ++i) {
+      fprintf(f, "%s{\"control_points\": %d", i ? ", " : "", a->level_cp[i]);
+      if (i + 1 < a->levels) {
+        fputs(", \"torque_diff_to_next\": ", f);
+        fz_json_number(f, a->level_torque[i]);
+        fputs(", \"position_diff_to_next\": ", f);
+        fz_json_number(f, a->level_position[i]);
+      }
+      fputc('}', f);
+    }
+    fputs("], \"cpu_s\": ", f);
+    fz_json_number(f, a->cost_s);
+    fputs("},\n", f);
+  }
   /* The critical points met (DESIGN.md 6.1): where the path stopped, or,
    * continued by arc length, those it passed. */
   fputs("  \"critical_points\": [", f);

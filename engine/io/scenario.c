@@ -619,10 +619,12 @@ static const keydef disc_keys[] = {
      knots_words},
     {"membrane_quadrature", K_INT, OFF(disc.membrane_quadrature), R_CLOSED, 0,
      20, NULL, NULL},
+    {"accuracy", K_REAL, OFF(disc.accuracy), R_CLOSED, 1e-12, 1e-2, NULL, NULL},
+    {"estimate", K_BOOL, OFF(disc.estimate), R_NONE, 0, 0, NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const disc_names[] = {"control_points",      "degree",
-                                         "quadrature",          "knots",
-                                         "membrane_quadrature", NULL};
+static const char *const disc_names[] = {
+    "control_points",      "degree",   "quadrature", "knots",
+    "membrane_quadrature", "accuracy", "estimate",   NULL};
 
 static const keydef drive_keys[] = {
     {"from", K_REAL, OFF(drive.from_deg), R_CLOSED, -3600, 3600, NULL, NULL},
@@ -690,6 +692,7 @@ enum {
 };
 enum { NKEYMAX = 8 };
 enum { K_CP = 0, K_DEGREE = 1, K_FROM = 0, K_TO = 1, K_DURATION = 2 };
+enum { K_QUADRATURE = 2, K_KNOTS = 3, K_ACCURACY = 5, K_ESTIMATE = 6 };
 enum { K_DRIVE_KIND = 4, K_QUANTITIES = 1 };
 enum { K_KIND = 0, K_MAX_STEP = 3, K_TIME_STEP = 4, K_EVERY = 0 };
 enum { K_STOP_AT_YIELD = 4, K_SHAPE_EVERY = 6 };
@@ -1226,6 +1229,36 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
     return fail(c, v->mark, "case '%s' is missing required key 'hinge'",
                 cs->name);
 
+  /* Accuracy by request (DESIGN.md 6.3): a discretisation that gives no
+   * control points is chosen to the accuracy asked for; what it leaves
+   * out takes the settings the search works best with (degree 5, graded
+   * knots, degree + 1 Gauss points), and the search starts at 2 degree +
+   * 1 control points a beam. */
+  {
+    const int given_cp =
+        marks[S_DISC][K_CP].line || c->dmarks[S_DISC][K_CP].line;
+    const int given_acc =
+        marks[S_DISC][K_ACCURACY].line || c->dmarks[S_DISC][K_ACCURACY].line;
+    if (given_cp && given_acc)
+      return fail(c, key_mark(c, marks, S_DISC, K_ACCURACY, cs),
+                  "case '%s': give discretization.accuracy or "
+                  "discretization.control_points, not both (fixed control "
+                  "points with an estimate of their error: estimate: true)",
+                  cs->name);
+    if (given_acc) {
+      if (!marks[S_DISC][K_DEGREE].line && !c->dmarks[S_DISC][K_DEGREE].line)
+        cs->disc.degree = 5;
+      if (!marks[S_DISC][K_QUADRATURE].line &&
+          !c->dmarks[S_DISC][K_QUADRATURE].line)
+        cs->disc.quadrature = cs->disc.degree + 1;
+      if (!marks[S_DISC][K_KNOTS].line && !c->dmarks[S_DISC][K_KNOTS].line)
+        cs->disc.knots = FZ_KNOTS_GRADED;
+      /* Odd, so that a beam split at its middle (the solid cross) gets
+       * equal halves at every level (2n - 1). */
+      cs->disc.control_points = 2 * cs->disc.degree + 1;
+      cs->disc.estimate = 0;
+    }
+  }
   /* Cross-field checks on the merged case. */
   if (cs->disc.control_points <= cs->disc.degree)
     return fail(

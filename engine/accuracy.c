@@ -1,0 +1,199 @@
+/* Accuracy by request (DESIGN.md 6.3): the discretisation error of a case,
+ * estimated by comparing quasi-static paths at successively doubled
+ * control points, and the discretisation chosen until the estimate meets a
+ * target.
+ *
+ * The estimator: runs at n, 2n, 4n, ... control points per beam (the same
+ * degree, knot law and Gauss rule), order 0 (torque and body 2's point at
+ * every output row, nothing else). Successive differences e_k = |Q_k -
+ * Q_k+1| (the torque relative to its largest magnitude on the path, the
+ * point relative to the hinge's length) shrink like 2^-r; the observed rate
+ * r = log2(e_k-1 / e_k), clipped to [1, p + 1] (no faster than the
+ * degree's theory, no slower than the first order), gives the error of
+ * level k+1 as e_k / (2^r - 1) (Richardson). A discretisation in the
+ * pre-asymptotic range shows as a low or erratic rate, which makes the
+ * estimate larger, not smaller. */
+#include <config.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <flexzoo/model.h>
+#include <flexzoo/run.h>
+#include <flexzoo/solver.h>
+
+#include "run_internal.h"
+#include "util/cputime.h"
+#include "util/error_util.h"
+
+/* Most control points per beam the search goes to. */
+#define ACCURACY_MAX_CP 4096
+/* Levels kept (n0 2^k up to the limit). */
+#define MAX_LEVELS 16
+
+/* One trial path: per output row its parameter, torque and body-2 point. */
+typedef struct trial {
+  double *v; /* 4 per row */
+  size_t n, cap;
+} trial;
+
+static int collect(const fz_path_point *pt, void *ctx) {
+  trial *t = ctx;
+  if (t->n == t->cap) {
+    size_t cap = t->cap ? 2 * t->cap : 128;
+    double *v = realloc(t->v, 4 * cap * sizeof *v);
+    if (!v)
+      return -1;
+    t->v = v;
+    t->cap = cap;
+  }
+  t->v[4 * t->n] = pt->load_factor;
+  t->v[4 * t->n + 1] = pt->torque;
+  t->v[4 * t->n + 2] = pt->z[0];
+  t->v[4 * t->n + 3] = pt->z[1];
+  ++t->n;
+  return 0;
+}
+
+/* The control points of level k from n0: doubled, the solid cross's odd
+ * count kept odd (n0 odd: 2n - 1). */
+static int level_cp(int n0, int k) {
+  int n = n0;
+  for (int i = 0; i < k; ++i)
+    n = (n0 % 2) ? 2 * n - 1 : 2 * n;
+  return n;
+}
+
+/* A static path at order 0 of case c at discretisation d. */
+static int trial_run(const fz_case *c, const fz_hinge_type *type,
+                     const double *params, const fz_discretization *d, trial *t,
+                     double *lscale, fz_error *err) {
+  fz_solver_options opt = c->solver;
+  fz_model *m = fz_case_model(c, type, params, d, 0, err);
+  int rc;
+  if (!m)
+    return -1;
+  *lscale = fz_model_length_scale(m);
+  opt.kind = FZ_SOLVER_STATIC;
+  t->n = 0;
+  rc = fz_static_run(m, &opt, &c->drive, c->output.every_deg, 0, collect, t,
+                     NULL, err);
+  fz_model_free(m);
+  return rc;
+}
+
+/* The largest differences between two trials over their common rows:
+ * torque relative to the larger trial's largest torque, point over the
+ * hinge's size. */
+static void compare(const trial *a, const trial *b, double lscale, double *et,
+                    double *ez) {
+  const size_t n = a->n < b->n ? a->n : b->n;
+  double tmax = 0.0;
+  *et = *ez = 0.0;
+  for (size_t i = 0; i < b->n; ++i)
+    tmax = fmax(tmax, fabs(b->v[4 * i + 1]));
+  for (size_t i = 0; i < n; ++i) {
+    *et = fmax(*et, fabs(a->v[4 * i + 1] - b->v[4 * i + 1]));
+    *ez = fmax(*ez, hypot(a->v[4 * i + 2] - b->v[4 * i + 2],
+                          a->v[4 * i + 3] - b->v[4 * i + 3]));
+  }
+  *et = tmax > 0.0 ? *et / tmax : 0.0;
+  *ez /= lscale;
+}
+
+/* Richardson's estimate of the finer level's error from the last two
+ * differences (e_prev: between levels k-2 and k-1; e: k-1 and k), the rate
+ * clipped to [1, (p + 1)/2]: the observed one runs ahead of the asymptotic
+ * one before it settles (the notch hinges' ends, where t' is infinite,
+ * converge more slowly than the degree promises), and a rate taken too
+ * high makes the estimate optimistic; at half the degree's it stays within
+ * a factor of 10 of the true error either way (RESULTS.md). Below
+ * ROUNDOFF the differences are the solver's own noise. */
+#define ROUNDOFF 1e-12
+static double richardson(double e_prev, double e, int degree, double *rate) {
+  double r = e_prev > 0.0 && e > 0.0 ? log2(e_prev / e) : 0.5 * (degree + 1);
+  if (!(r >= 1.0))
+    r = 1.0;
+  if (r > 0.5 * (degree + 1))
+    r = 0.5 * (degree + 1);
+  if (rate)
+    *rate = r;
+  return fmax(e / (pow(2.0, r) - 1.0), ROUNDOFF);
+}
+
+int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
+                     const double *params, fz_discretization *d, int adapt,
+                     fz_accuracy *acc, fz_error *err) {
+  trial t[MAX_LEVELS];
+  double et[MAX_LEVELS], ez[MAX_LEVELS], lscale = 1.0;
+  const double tol = adapt ? d->accuracy : 0.0;
+  const double t0 = fz_threadtime();
+  const int n0 = d->control_points;
+  int k, rc = 0, levels = adapt ? MAX_LEVELS : 3;
+  memset(t, 0, sizeof t);
+  memset(acc, 0, sizeof *acc);
+  acc->target = tol;
+  for (k = 0; k < levels; ++k) {
+    fz_discretization dk = *d;
+    double ls;
+    dk.control_points = level_cp(n0, k);
+    if (dk.control_points > ACCURACY_MAX_CP) {
+      levels = k;
+      break;
+    }
+    if ((rc = trial_run(c, type, params, &dk, &t[k], &ls, err)) < 0) {
+      fz_error_prefix(err, "at %d control points: ", dk.control_points);
+      goto done;
+    }
+    lscale = ls;
+    acc->levels = k + 1;
+    acc->level_cp[k] = dk.control_points;
+    if (k == 0)
+      continue;
+    compare(&t[k - 1], &t[k], lscale, &et[k - 1], &ez[k - 1]);
+    acc->level_torque[k - 1] = et[k - 1];
+    acc->level_position[k - 1] = ez[k - 1];
+    if (k >= 2) {
+      /* The error of level k - 1 or k, by Richardson on the rates. */
+      const double dt = richardson(et[k - 2], et[k - 1], d->degree, NULL);
+      const double dz = richardson(ez[k - 2], ez[k - 1], d->degree, &acc->rate);
+      if (adapt && fmax(dt, dz) <= tol) {
+        acc->control_points = acc->level_cp[k];
+        acc->torque_rel = dt;
+        acc->position_rel = dz;
+        acc->reached = 1;
+        break;
+      }
+      acc->control_points = acc->level_cp[k];
+      acc->torque_rel = dt;
+      acc->position_rel = dz;
+    }
+  }
+  if (!adapt) {
+    /* The given level's own error: its difference to the next, grown by
+     * the same rate (e_0 (1 + 1/(2^r - 1))). */
+    if (acc->levels >= 3) {
+      double r;
+      acc->torque_rel = et[0] + richardson(et[0], et[1], d->degree, NULL);
+      acc->position_rel = ez[0] + richardson(ez[0], ez[1], d->degree, &r);
+      acc->rate = r;
+    } else if (acc->levels == 2) {
+      acc->torque_rel = et[0];
+      acc->position_rel = ez[0];
+    }
+    acc->control_points = n0;
+    acc->reached = 1;
+  } else if (!acc->reached && acc->levels >= 1) {
+    acc->control_points = acc->level_cp[acc->levels - 1];
+  }
+  acc->method = "comparison with doubled control points, Richardson's "
+                "extrapolation of the observed rate";
+done:
+  for (int i = 0; i < MAX_LEVELS; ++i)
+    free(t[i].v);
+  acc->cost_s = fz_threadtime() - t0;
+  if (adapt && rc == 0)
+    d->control_points = acc->control_points;
+  return rc;
+}
