@@ -23,7 +23,7 @@ static double thickness(double s0, double length, const double *p) {
 
 static int build(fz_builder *b, const fz_builder_api *api, const double *p,
                  fz_error *err) {
-  return fz_single_beam_build(b, api, p[P_GAP], thickness, 0.0, err);
+  return fz_single_beam_build(b, api, p[P_GAP], thickness, 0.0, 1, err);
 }
 
 FZ_PLUGIN_DEFINE = {

@@ -18,7 +18,7 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
                         "thickness %g mm must be smaller than the gap %g mm "
                         "(a beam model needs a slender member)",
                         p[P_T], p[P_GAP]);
-  return fz_single_beam_build(b, api, p[P_GAP], NULL, p[P_T], err);
+  return fz_single_beam_build(b, api, p[P_GAP], NULL, p[P_T], 0, err);
 }
 
 FZ_PLUGIN_DEFINE = {

@@ -34,7 +34,7 @@ extern "C" {
 /** ABI major version: a change here is incompatible. */
 #define FZ_PLUGIN_ABI_MAJOR 1
 /** ABI minor version: grows when fields are appended. */
-#define FZ_PLUGIN_ABI_MINOR 0
+#define FZ_PLUGIN_ABI_MINOR 1
 /** Name of the one symbol every hinge module exports. */
 #define FZ_PLUGIN_SYMBOL "fz_hinge_plugin_v1"
 
@@ -112,6 +112,27 @@ typedef struct fz_spline_spec {
   const char *label;         /**< short name for messages ("P", "Q") */
 } fz_spline_spec;
 
+/**
+ * Features of a thickness law, declared with fz_builder_api::add_breakpoint
+ * (ABI 1.1) so that knot placement can follow them. With κ = M / EI(s) the
+ * beam's curvature inherits the law's lack of smoothness; a spline only
+ * converges at its degree's rate where its knots say so.
+ */
+enum fz_breakpoint_kind {
+  /** t jumps (a step in the profile): a knot of multiplicity p − 1. */
+  FZ_BREAK_THICKNESS = 1,
+  /** t is continuous, t' jumps (a corner): multiplicity p − 2. */
+  FZ_BREAK_SLOPE = 2,
+  /** t and t' continuous, t'' jumps (a fillet meets a flat): p − 3. */
+  FZ_BREAK_CURVATURE = 3,
+  /**
+   * t is continuous and |t'| infinite, t − t(s*) ~ |s − s*|^½ (a circular
+   * or elliptical cut meets the edge of a body, usually at an end of the
+   * beam): the knots are graded towards it by a power law.
+   */
+  FZ_BREAK_SINGULAR = 4
+};
+
 /** Opaque model under construction. */
 typedef struct fz_builder fz_builder;
 
@@ -154,7 +175,29 @@ typedef struct fz_builder_api {
 
   /** Ideal pivot: the point an ideal revolute joint would sit at, mm. */
   int (*set_pivot)(fz_builder *b, const double point[2], fz_error *err);
+
+  /* ---- ABI 1.1: check `api->minor >= 1` (or use FZ_API_HAS) first ---- */
+
+  /**
+   * Declare a feature of spline @p spline's thickness law at the reference
+   * arc-length fraction @p at ∈ [0, 1] (0 and 1: its ends), of kind @p kind
+   * (#fz_breakpoint_kind). Graded knots (`knots: graded`, and every case
+   * that asks for an accuracy) place knots of the right multiplicity there
+   * or grade towards it; uniform knots (the paper's model) ignore it.
+   */
+  int (*add_breakpoint)(fz_builder *b, int spline, double at, int kind,
+                        fz_error *err);
 } fz_builder_api;
+
+/**
+ * Whether the engine's builder table has member @p fn: true when the
+ * engine is at least as new as the ABI minor that added it. A plugin built
+ * against a newer header may run in an older engine; it checks before it
+ * calls (`if (FZ_API_HAS(api, add_breakpoint)) ...`).
+ */
+#define FZ_API_HAS(api, fn)                                                    \
+  ((api)->size >= offsetof(fz_builder_api, fn) + sizeof((api)->fn) &&          \
+   (api)->fn != NULL)
 
 /** A hinge type: the one exported object of a plugin (cf. gsl_interp_type). */
 typedef struct fz_hinge_type {

@@ -22,6 +22,23 @@
 #define GRADE_EXPONENT 1.0
 #define GRADE_FLOOR 0.2
 #define GRADE_SAMPLES 4096
+/* Towards a declared slope singularity (t - t* ~ d^1/2 at distance d, as
+ * where a circular cut meets a body) the curvature has the same d^1/2 term
+ * and the spans of the thickness grading converge at about h^1.5 whatever
+ * the degree (measured: the circular hinge with a 10 mm gap and 0.3 mm
+ * neck stalled at 1e-9, the ellipse of ratio 0.1 needed 2561 control
+ * points). Knots graded by a power law, the j-th of m at d = SING_ZONE
+ * (j/m)^SING_POWER, restore the rate; each side of such a point gets
+ * SING_SHARE of the grading weight, less where the end is so thick (t* >
+ * 10 t_min) that its curvature hardly counts, and a floor SING_FLOOR keeps
+ * the first span from shrinking without bound (below it the KKT matrix's
+ * conditioning, not the grading, set the error: 1e-9 noise and spurious
+ * bifurcations from the determinant's sign). Chosen on the five notches of
+ * t-accuracy (tests/bench/RESULTS.md, "Issue 15"). */
+#define SING_POWER 3.0
+#define SING_SHARE 0.25
+#define SING_ZONE 0.5
+#define SING_FLOOR 1e-3
 /* Most C0 breaks (junctions) one beam may have. */
 #define MAX_BREAKS 32
 
@@ -200,24 +217,71 @@ static double measure_at(const double *M, double f) {
   return M[i] + (x - i) * (M[i + 1] - M[i]);
 }
 
+/* The weight graded towards the singular points, cumulative at f: on each
+ * side of a point f* a share a grows like (d / zone)^(1 / power). */
+typedef struct grading {
+  const double *M;
+  const double *singular;
+  int nsingular;
+  double share[MAX_BREAKS]; /* weight of one side of each singular point */
+} grading;
+
+/* The singular grading's cumulative share at distance d / zone in [0, 1],
+ * from 0 to 1: a power law with a floor eps, so the first span stays a
+ * finite fraction of the next (the KKT matrix's conditioning). */
+static double sing_share(double x) {
+  const double e = SING_FLOOR, b = 1.0 / SING_POWER;
+  return (pow(x + e, b) - pow(e, b)) / (pow(1.0 + e, b) - pow(e, b));
+}
+
+static double grading_at(const grading *g, double f) {
+  double m = measure_at(g->M, f);
+  for (int k = 0; k < g->nsingular; ++k) {
+    const double fs = g->singular[k], d = fabs(f - fs) / SING_ZONE;
+    const double w = g->share[k] * sing_share(fmin(d, 1.0));
+    m += f < fs ? g->share[k] - w : g->share[k] + w; /* continuous at fs */
+  }
+  return m;
+}
+
+/* The fraction in [f0, f1] where the cumulative weight is @p target. */
+static double grading_invert(const grading *g, double f0, double f1,
+                             double target) {
+  for (int it = 0; it < 200 && f1 - f0 > 1e-16; ++it) {
+    const double mid = 0.5 * (f0 + f1);
+    if (grading_at(g, mid) < target)
+      f0 = mid;
+    else
+      f1 = mid;
+  }
+  return 0.5 * (f0 + f1);
+}
+
 static int check_thickness(const fz_beam *bm, double s0, fz_error *err);
 
-/* Graded knots: C0 breaks of multiplicity p at the given fractions, simple
+/* Graded knots: the required breaks with their multiplicities, simple
  * knots in between placed to equidistribute the grading weight. */
-static int knots_graded(fz_beam *bm, const double *breaks, int nbreaks,
-                        fz_error *err) {
-  int n = bm->n, p = bm->p, nseg = nbreaks + 1;
-  int simple = n - (p + 1) - nbreaks * p, spans = simple + nseg;
+static int knots_graded(fz_beam *bm, const fz_beam_break *breaks, int nbreaks,
+                        const double *singular, int nsingular, fz_error *err) {
+  int n = bm->n, p = bm->p, nseg = nbreaks + 1, need = p + 1;
+  int simple, spans;
   double *M = NULL, tmin = HUGE_VAL, mu[MAX_BREAKS + 1];
   int *cnt = NULL, k, i, pos;
+  grading g;
 
   if (nbreaks > MAX_BREAKS)
-    return fz_error_set(err, -1, "spline %s: too many junctions", bm->label);
+    return fz_error_set(
+        err, -1, "spline %s: too many junctions and breakpoints", bm->label);
+  for (k = 0; k < nbreaks; ++k)
+    need += breaks[k].mult;
+  simple = n - need;
+  spans = simple + nseg;
   if (simple < 0)
     return fz_error_set(err, -1,
-                        "spline %s: graded knots with %d junction(s) need at "
-                        "least %d control points at degree %d (have %d)",
-                        bm->label, nbreaks, p + 1 + nbreaks * p, p, n);
+                        "spline %s: graded knots with %d junction(s) or "
+                        "breakpoint(s) need at least %d control points at "
+                        "degree %d (have %d)",
+                        bm->label, nbreaks, need, p, n);
   M = malloc((GRADE_SAMPLES + 1) * sizeof *M);
   cnt = calloc(nseg, sizeof *cnt);
   if (!M || !cnt) {
@@ -238,8 +302,6 @@ static int knots_graded(fz_beam *bm, const double *breaks, int nbreaks,
     if (t < tmin)
       tmin = t;
   }
-  /* Cumulative weight by the trapezoidal rule on a fine grid (it only
-   * places knots, so its accuracy is not critical). */
   /* Cumulative weight, midpoint rule on a fine grid (it only places knots,
    * so its accuracy is not critical). */
   M[0] = 0.0;
@@ -256,12 +318,22 @@ static int knots_graded(fz_beam *bm, const double *breaks, int nbreaks,
       M[i] = M[i - 1] + w / GRADE_SAMPLES;
     }
   }
+  if (nsingular > MAX_BREAKS)
+    nsingular = MAX_BREAKS;
+  g.M = M;
+  g.singular = singular;
+  g.nsingular = nsingular;
+  for (k = 0; k < nsingular; ++k) {
+    const double r = tmin / fz_beam_thickness(bm, bm->L * singular[k]);
+    g.share[k] = SING_SHARE * fmin(1.0, 10.0 * r) * M[GRADE_SAMPLES];
+  }
   /* Spans per segment: at least one each, the rest by largest remainder. */
   {
-    double total = M[GRADE_SAMPLES], prev = 0.0;
+    double total = grading_at(&g, 1.0) - grading_at(&g, 0.0), prev;
     int left = spans - nseg;
+    prev = grading_at(&g, 0.0);
     for (k = 0; k < nseg; ++k) {
-      double f1 = k < nbreaks ? breaks[k] : 1.0, m1 = measure_at(M, f1);
+      double f1 = k < nbreaks ? breaks[k].at : 1.0, m1 = grading_at(&g, f1);
       mu[k] = m1 - prev;
       prev = m1;
       cnt[k] = 1 + (int)floor(left * mu[k] / total);
@@ -288,24 +360,13 @@ static int knots_graded(fz_beam *bm, const double *breaks, int nbreaks,
   {
     double f0 = 0.0;
     for (k = 0; k < nseg; ++k) {
-      double f1 = k < nbreaks ? breaks[k] : 1.0;
-      double m0 = measure_at(M, f0), m1 = measure_at(M, f1);
-      for (int j = 1; j < cnt[k]; ++j) {
-        /* Invert the cumulative weight by bisection on the grid. */
-        double target = m0 + (m1 - m0) * j / cnt[k];
-        int lo = 0, hi = GRADE_SAMPLES;
-        while (hi - lo > 1) {
-          int mid = (lo + hi) / 2;
-          if (M[mid] < target)
-            lo = mid;
-          else
-            hi = mid;
-        }
+      double f1 = k < nbreaks ? breaks[k].at : 1.0;
+      double m0 = grading_at(&g, f0), m1 = grading_at(&g, f1);
+      for (int j = 1; j < cnt[k]; ++j)
         bm->knots[pos++] =
-            (lo + (target - M[lo]) / (M[hi] - M[lo])) / GRADE_SAMPLES;
-      }
+            grading_invert(&g, f0, f1, m0 + (m1 - m0) * j / cnt[k]);
       if (k < nbreaks)
-        for (i = 0; i < p; ++i)
+        for (i = 0; i < breaks[k].mult; ++i)
           bm->knots[pos++] = f1;
       f0 = f1;
     }
@@ -342,7 +403,8 @@ static int check_thickness(const fz_beam *bm, double s0, fz_error *err) {
 
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
                  double E, double depth, const fz_discretization *disc,
-                 const double *breaks, int nbreaks, fz_error *err) {
+                 const fz_beam_break *breaks, int nbreaks,
+                 const double *singular, int nsingular, fz_error *err) {
   int n = disc->control_points, p = disc->degree, q = disc->quadrature;
   gsl_integration_glfixed_table *tab = NULL;
   int i, k, ng, rc = 0;
@@ -382,7 +444,8 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
     return fz_error_set(err, -1, "out of memory");
   }
   if (bm->graded) {
-    if ((rc = knots_graded(bm, breaks, nbreaks, err)) < 0) {
+    if ((rc = knots_graded(bm, breaks, nbreaks, singular, nsingular, err)) <
+        0) {
       fz_beam_clear(bm);
       return rc;
     }

@@ -51,14 +51,24 @@ typedef struct fz_beam_sample {
   int left;            /* 1: the left-sided value at a break (or the end) */
 } fz_beam_sample;
 
+/** A knot the model requires: a fraction of the reference length in (0, 1)
+ * and its multiplicity (the degree p at a junction, a C0 break; less at a
+ * declared jump of the thickness law). */
+typedef struct fz_beam_break {
+  double at;
+  int mult;
+} fz_beam_break;
+
 /**
- * Build beam data. @p breaks (fractions of the reference length in (0,1),
- * sorted, @p nbreaks of them) become C0 knots of multiplicity p in graded
- * mode and are ignored with uniform knots. Returns 0 or < 0 with @p err.
+ * Build beam data. In graded mode @p breaks (sorted, distinct) become knots
+ * of their multiplicity and the knots are graded towards the @p nsingular
+ * fractions in @p singular (where t' is infinite); uniform knots ignore
+ * both. Returns 0 or < 0 with @p err.
  */
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
                  double E, double depth, const fz_discretization *disc,
-                 const double *breaks, int nbreaks, fz_error *err);
+                 const fz_beam_break *breaks, int nbreaks,
+                 const double *singular, int nsingular, fz_error *err);
 void fz_beam_clear(fz_beam *bm);
 
 /** Thickness (mm) at reference arc length s0 (mm). */

@@ -25,6 +25,12 @@ typedef struct clamp_rec {
   double edge[2];
 } clamp_rec;
 
+/* A declared feature of a spline's thickness law (add_breakpoint). */
+typedef struct feature_rec {
+  int spline, kind;
+  double at;
+} feature_rec;
+
 typedef struct join_rec {
   int s1, s2, rigid;
   double at1, at2;
@@ -40,6 +46,8 @@ struct fz_builder {
   join_rec joins[MAX_ITEMS];
   int have_ref, have_pivot;
   double ref[2], origin[2], pivot[2];
+  int nfeatures;
+  feature_rec features[MAX_ITEMS];
 };
 
 /* GSL's default error handler aborts the process. The library checks the
@@ -136,15 +144,42 @@ static int b_set_pivot(fz_builder *b, const double point[2], fz_error *err) {
   return 0;
 }
 
+static int b_add_breakpoint(fz_builder *b, int spline, double at, int kind,
+                            fz_error *err) {
+  if (spline < 0 || spline >= b->nsplines)
+    return fz_error_set(err, -1, "add_breakpoint: no spline %d", spline);
+  if (!(at >= 0.0 && at <= 1.0))
+    return fz_error_set(err, -1,
+                        "add_breakpoint: spline %s: position %g is not a "
+                        "fraction in [0, 1]",
+                        b->labels[spline], at);
+  if (kind < FZ_BREAK_THICKNESS || kind > FZ_BREAK_SINGULAR)
+    return fz_error_set(err, -1,
+                        "add_breakpoint: spline %s: unknown kind %d (one of "
+                        "FZ_BREAK_THICKNESS, _SLOPE, _CURVATURE, _SINGULAR)",
+                        b->labels[spline], kind);
+  if (b->nfeatures >= MAX_ITEMS)
+    return fz_error_set(err, -1, "add_breakpoint: more than %d breakpoints",
+                        MAX_ITEMS);
+  b->features[b->nfeatures++] = (feature_rec){spline, kind, at};
+  return 0;
+}
+
 static const fz_builder_api builder_api = {
-    sizeof(fz_builder_api), FZ_PLUGIN_ABI_MINOR, b_add_spline, b_clamp, b_join,
-    b_set_reference_point,  b_set_pivot,
+    sizeof(fz_builder_api),
+    FZ_PLUGIN_ABI_MINOR,
+    b_add_spline,
+    b_clamp,
+    b_join,
+    b_set_reference_point,
+    b_set_pivot,
+    b_add_breakpoint,
 };
 
 /* ---- assembly ---------------------------------------------------------- */
 
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
+static int cmp_break(const void *a, const void *b) {
+  double x = ((const fz_beam_break *)a)->at, y = ((const fz_beam_break *)b)->at;
   return (x > y) - (x < y);
 }
 
@@ -221,27 +256,43 @@ static int model_finalize(fz_model *m, const fz_builder *b,
   m->ndof = 0;
   m->lscale = 0.0;
   for (i = 0; i < b->nsplines; ++i) {
-    double breaks[MAX_ITEMS];
-    int nb = 0;
+    fz_beam_break breaks[2 * MAX_ITEMS];
+    double singular[MAX_ITEMS];
+    int nb = 0, ns = 0;
     for (int k = 0; k < b->njoins; ++k) {
       const join_rec *j = &b->joins[k];
       if (!j->rigid)
         continue;
       if (j->s1 == i && j->at1 > 0.0 && j->at1 < 1.0)
-        breaks[nb++] = j->at1;
+        breaks[nb++] = (fz_beam_break){j->at1, disc->degree};
       if (j->s2 == i && j->at2 > 0.0 && j->at2 < 1.0)
-        breaks[nb++] = j->at2;
+        breaks[nb++] = (fz_beam_break){j->at2, disc->degree};
     }
-    qsort(breaks, nb, sizeof *breaks, cmp_double);
+    /* A jump in t^(k) makes the curvature M / EI lose k + 1 derivatives
+     * less: the spline keeps C^(k+1) there (multiplicity p - 1 - k). */
+    for (int k = 0; k < b->nfeatures; ++k) {
+      const feature_rec *f = &b->features[k];
+      if (f->spline != i)
+        continue;
+      if (f->kind == FZ_BREAK_SINGULAR)
+        singular[ns++] = f->at;
+      else if (f->at > 0.0 && f->at < 1.0) {
+        const int mult = disc->degree - 1 - (f->kind - FZ_BREAK_THICKNESS);
+        breaks[nb++] = (fz_beam_break){f->at, mult < 1 ? 1 : mult};
+      }
+    }
+    qsort(breaks, nb, sizeof *breaks, cmp_break);
     {
-      int w = 0; /* drop duplicates */
+      int w = 0; /* merge coinciding breaks, keeping the higher multiplicity */
       for (int k = 0; k < nb; ++k)
-        if (w == 0 || breaks[k] != breaks[w - 1])
+        if (w == 0 || breaks[k].at != breaks[w - 1].at)
           breaks[w++] = breaks[k];
+        else if (breaks[k].mult > breaks[w - 1].mult)
+          breaks[w - 1].mult = breaks[k].mult;
       nb = w;
     }
     rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0, 1.0, disc,
-                      breaks, nb, err);
+                      breaks, nb, singular, ns, err);
     if (rc < 0)
       return rc;
     {

@@ -133,24 +133,11 @@ static void single_beams(void) {
         const fz_accuracy *e = &r.res.accuracy;
         const double est = fmax(e->torque_rel, e->position_rel),
                      tru = fmax(et, ez);
-        /* A notch whose thickness has an infinite slope at the ends (the
-         * ellipse's at ratio 0.1, the small circle's) converges slowly
-         * there and its estimate is optimistic at 1e-9: knot placement
-         * that grades towards such ends is not there yet. */
-        const int hard = acc[a] < 1e-7 && (h == 3 || h == 5);
-        if (hard)
-          tap_todo(e->reached && et <= acc[a] && ez <= acc[a],
-                   "slope singularities at the ends need graded ends",
-                   "%s {%s}, only accuracy %g: true error %.2e (torque), "
-                   "%.2e (point) at %d control points",
-                   singles[h].plugin, singles[h].params, acc[a], et, ez,
-                   e->control_points);
-        else
-          tap_ok(e->reached && et <= acc[a] && ez <= acc[a],
-                 "%s {%s}, only accuracy %g: true error %.2e (torque), %.2e "
-                 "(point) at %d control points",
-                 singles[h].plugin, singles[h].params, acc[a], et, ez,
-                 e->control_points);
+        tap_ok(e->reached && et <= acc[a] && ez <= acc[a],
+               "%s {%s}, only accuracy %g: true error %.2e (torque), %.2e "
+               "(point) at %d control points",
+               singles[h].plugin, singles[h].params, acc[a], et, ez,
+               e->control_points);
         tap_ok(est >= 0.1 * tru,
                "%s {%s}, accuracy %g: the estimate %.2e is not optimistic by "
                "more than 10x (true %.2e)",
