@@ -122,6 +122,7 @@ dist_scenario_DATA = \
 	share/scenarios/paper.yaml \
 	share/scenarios/reference.yaml \
 	share/scenarios/converged.yaml \
+	share/scenarios/converged-fixed.yaml \
 	share/scenarios/design-notch.yaml \
 	share/scenarios/loaded-cross.yaml
 dist_pkgdata_DATA = share/template/template.c

@@ -48,6 +48,9 @@ typedef struct fz_discretization {
   int estimate;    /**< with fixed control points: estimate the error */
 } fz_discretization;
 
+/** The accuracy of a case whose scenario gives no control points. */
+#define FZ_DEFAULT_ACCURACY 1e-6
+
 /** Drive profiles. */
 enum fz_profile { FZ_PROFILE_RAMP = 0, FZ_PROFILE_SMOOTH = 1 };
 

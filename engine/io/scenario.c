@@ -1230,7 +1230,8 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                 cs->name);
 
   /* Accuracy by request (DESIGN.md 6.3): a discretisation that gives no
-   * control points is chosen to the accuracy asked for; what it leaves
+   * control points is chosen to the accuracy asked for (1e-6 when none
+   * is); what it leaves
    * out takes the settings the search works best with (degree 5, graded
    * knots, degree + 1 Gauss points), and the search starts at 2 degree +
    * 1 control points a beam. */
@@ -1245,7 +1246,10 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                   "discretization.control_points, not both (fixed control "
                   "points with an estimate of their error: estimate: true)",
                   cs->name);
-    if (given_acc) {
+    /* No control points at all: converged by default, to 1e-6. */
+    if (!given_cp && !given_acc)
+      cs->disc.accuracy = FZ_DEFAULT_ACCURACY;
+    if (!given_cp) {
       if (!marks[S_DISC][K_DEGREE].line && !c->dmarks[S_DISC][K_DEGREE].line)
         cs->disc.degree = 5;
       if (!marks[S_DISC][K_QUADRATURE].line &&

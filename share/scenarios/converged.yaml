@@ -1,14 +1,15 @@
-# The paper's five seed hinges at the settings documented as converged
-# (README, "Accuracy"): the same model as paper.yaml, discretised finely
-# enough that torque is within 1e-8 and the body-2 point within 1e-7 mm of
-# the exact pure-moment solution (single-beam hinges) or of a run with twice
-# the control points (cross hinges). Checked by tests/exact/.
+# The paper's five seed hinges converged: the same model as paper.yaml, with
+# the discretisation chosen by flexzoo until its error estimate is below
+# 1e-9 (torque relative to its largest value, body-2 point relative to the
+# hinge's size; README, "Accuracy"). Each CASE.json says what was chosen and
+# the estimate reached (error_estimate). The same hinges at fixed, hand-
+# picked settings: converged-fixed.yaml.
 flexzoo: 1
 
 defaults:
   material: {E: 20000, nu: 0.45, density: 1.2e-9}  # MPa, -, t/mm^3
   section: {depth: 1}                               # mm
-  discretization: {degree: 5, quadrature: 6, knots: graded}
+  discretization: {accuracy: 1e-9}
   drive: {from: 0, to: 90, duration: 10, profile: ramp}  # deg, deg, s
   solver: {kind: static, tolerance: 1e-10}
   output:
@@ -19,18 +20,8 @@ defaults:
     plots: true
 
 cases:
-  - name: circular
-    hinge: {plugin: circular}
-    discretization: {control_points: 56}
-  - name: elliptical
-    hinge: {plugin: elliptical}
-    discretization: {control_points: 48, degree: 6, quadrature: 7}
-  - name: leaf                          # constant thickness: 4 Gauss points suffice
-    hinge: {plugin: leaf}
-    discretization: {control_points: 16, quadrature: 4}
-  - name: solid-cross
-    hinge: {plugin: solid-cross}
-    discretization: {control_points: 41, quadrature: 4}  # odd: equal halves
-  - name: two-flexure-cross
-    hinge: {plugin: two-flexure-cross}
-    discretization: {control_points: 20, quadrature: 4}
+  - {name: circular, hinge: {plugin: circular}}
+  - {name: elliptical, hinge: {plugin: elliptical}}
+  - {name: leaf, hinge: {plugin: leaf}}
+  - {name: solid-cross, hinge: {plugin: solid-cross}}
+  - {name: two-flexure-cross, hinge: {plugin: two-flexure-cross}}

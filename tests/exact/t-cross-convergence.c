@@ -89,9 +89,12 @@ int main(void) {
              names[h], levels[0], levels[2], dT[0], dk[0], dz[0]);
     tap_diag("%s: n=%d vs %d: torque %.2e, stiffness %.2e, point %.2e mm",
              names[h], levels[1], levels[2], dT[1], dk[1], dz[1]);
-    tap_ok(dT[1] < 0.1 * dT[0] && dz[1] < 0.1 * dz[0],
-           "%s: differences fall by more than 10x per doubling of n "
-           "(torque %.2e -> %.2e, point %.2e -> %.2e mm)",
+    /* Below ROUNDOFF (1e-10 of the torque, 1e-10 mm on a 100 mm hinge)
+     * the differences are the solver's round-off, which does not fall. */
+    tap_ok((dT[1] < 0.1 * dT[0] || dT[1] < 1e-10) &&
+               (dz[1] < 0.1 * dz[0] || dz[1] < 1e-10),
+           "%s: differences fall by more than 10x per doubling of n, or are "
+           "round-off (torque %.2e -> %.2e, point %.2e -> %.2e mm)",
            names[h], dT[0], dT[1], dz[0], dz[1]);
     tap_ok(dT[1] <= 1e-8, "%s: torque settled to 1e-8 (%.2e)", names[h], dT[1]);
     tap_ok(dk[1] <= 1e-7, "%s: stiffness settled to 1e-7 (%.2e)", names[h],

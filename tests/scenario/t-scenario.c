@@ -127,7 +127,25 @@ static void test_share(void) {
   s = load_share("converged.yaml", &err);
   tap_ok(s != NULL, "converged.yaml parses (%s)", err.msg);
   if (s) {
-    /* The settings documented as converged (README, tests/exact). */
+    /* Accuracy by request: 1e-9, the search's settings. */
+    names_ok = s->ncases == 5;
+    for (int i = 0; names_ok && i < 5; ++i)
+      names_ok &= strcmp(s->cases[i].name, names[i]) == 0 &&
+                  s->cases[i].disc.accuracy == 1e-9 &&
+                  s->cases[i].disc.degree == 5 &&
+                  s->cases[i].disc.quadrature == 6 &&
+                  s->cases[i].disc.knots == FZ_KNOTS_GRADED;
+    tap_ok(names_ok, "converged.yaml: 5 cases asking for accuracy 1e-9 "
+                     "(degree 5, 6 Gauss points, graded knots)");
+  } else {
+    tap_ok(0, "converged.yaml: 5 cases (not parsed)");
+  }
+  fz_scenario_free(s);
+
+  s = load_share("converged-fixed.yaml", &err);
+  tap_ok(s != NULL, "converged-fixed.yaml parses (%s)", err.msg);
+  if (s) {
+    /* The fixed settings documented as converged (README, tests/exact). */
     static const int conv[5][3] = {
         {56, 5, 6}, {48, 6, 7}, {16, 5, 4}, {41, 5, 4}, {20, 5, 4}};
     names_ok = s->ncases == 5;
@@ -136,11 +154,12 @@ static void test_share(void) {
                   s->cases[i].disc.control_points == conv[i][0] &&
                   s->cases[i].disc.degree == conv[i][1] &&
                   s->cases[i].disc.quadrature == conv[i][2] &&
-                  s->cases[i].disc.knots == FZ_KNOTS_GRADED;
-    tap_ok(names_ok, "converged.yaml: 5 cases at the documented converged "
-                     "settings, graded knots");
+                  s->cases[i].disc.knots == FZ_KNOTS_GRADED &&
+                  s->cases[i].disc.accuracy == 0.0;
+    tap_ok(names_ok, "converged-fixed.yaml: 5 cases at the documented "
+                     "converged settings, graded knots");
   } else {
-    tap_ok(0, "converged.yaml: 5 cases (not parsed)");
+    tap_ok(0, "converged-fixed.yaml: 5 cases (not parsed)");
   }
   fz_scenario_free(s);
 
@@ -452,14 +471,16 @@ static void test_range_errors(void) {
   expect_case_err("    discretization: {quadrature: 21}\n",
                   "t.yaml:5:34: ", "between 1 and 20 (got 21)",
                   "quadrature > 20");
-  expect_case_err("    discretization: {degree: 7}\n", "t.yaml:5:22: ",
+  expect_case_err("    discretization: {control_points: 6, degree: 7}\n",
+                  "t.yaml:5:22: ",
                   "control_points (6) must be greater than "
                   "discretization.degree (7)",
                   "control_points <= degree, degree set in the case");
   expect_case_err("    discretization: {degree: 4, control_points: 4}\n",
                   "t.yaml:5:33: ", "control_points (4) must be greater",
                   "control_points <= degree, both set in the case");
-  expect_err("flexzoo: 1\ndefaults:\n  discretization: {degree: 6}\n"
+  expect_err("flexzoo: 1\ndefaults:\n  discretization: {degree: 6, "
+             "control_points: 6}\n"
              "cases:\n  - name: b\n    hinge: {plugin: leaf}\n",
              "t.yaml:5:5: ", "case 'b': discretization.control_points (6)",
              "control_points <= degree from defaults, at the case");
@@ -942,7 +963,7 @@ static void test_hostile_more(void) {
 }
 
 int main(void) {
-  tap_plan(158 + 32);
+  tap_plan(160 + 32);
   test_share();
   test_defaults();
   test_merge();
