@@ -393,10 +393,13 @@ clean-local: fuzz-clean
 # -------------------------------------------------------------- benchmark ---
 # Run time against error (tests/bench/README.md): built and run by
 # `make bench` only; `make check` neither builds nor runs it.
-EXTRA_PROGRAMS = tests/bench/bench
+EXTRA_PROGRAMS = tests/bench/bench tests/bench/bench-accuracy
 tests_bench_bench_SOURCES = tests/bench/bench.c tests/exact.c tests/exact.h
 tests_bench_bench_LDADD = $(TEST_LDADD)
-CLEANFILES += tests/bench/bench$(EXEEXT)
+tests_bench_bench_accuracy_SOURCES = tests/bench/accuracy.c tests/exact.c \
+	tests/exact.h
+tests_bench_bench_accuracy_LDADD = $(TEST_LDADD)
+CLEANFILES += tests/bench/bench$(EXEEXT) tests/bench/bench-accuracy$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
 	tests/bench/process-time.sh tests/bench/size-scaling.sh \
 	tests/bench/quantity-cost.sh \
@@ -433,3 +436,12 @@ bench-quantities: tests/bench/bench$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/quantity-cost.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench-quantities
+# Accuracy by request: the estimate against the true error, and the cost of
+# accuracy: 1e-6 against the best fixed settings; a few minutes.
+bench-accuracy: tests/bench/bench-accuracy$(EXEEXT) $(plugin_LTLIBRARIES)
+	@mkdir -p $(abs_top_builddir)/tests/bench/results
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	  tests/bench/bench-accuracy$(EXEEXT) \
+	  > $(abs_top_builddir)/tests/bench/results/accuracy.md
+	@echo "bench-accuracy: tests/bench/results/accuracy.md"
+.PHONY: bench-accuracy

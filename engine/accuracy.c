@@ -5,14 +5,15 @@
  *
  * The estimator: runs at n, 2n, 4n, ... control points per beam (the same
  * degree, knot law and Gauss rule), order 0 (torque and body 2's point at
- * every output row, nothing else). Successive differences e_k = |Q_k -
+ * up to TRIAL_ROWS rows, nothing else). Successive differences e_k = |Q_k -
  * Q_k+1| (the torque relative to its largest magnitude on the path, the
- * point relative to the hinge's length) shrink like 2^-r; the observed rate
- * r = log2(e_k-1 / e_k), clipped to [1, p + 1] (no faster than the
- * degree's theory, no slower than the first order), gives the error of
- * level k+1 as e_k / (2^r - 1) (Richardson). A discretisation in the
- * pre-asymptotic range shows as a low or erratic rate, which makes the
- * estimate larger, not smaller. */
+ * point relative to the hinge's length) are measured; the error of level j
+ * is the sum of the differences from j to the finest level plus the tail,
+ * extrapolated from the last observed rate (level_estimate). The answer is
+ * the coarsest level whose estimate meets the target: a hierarchical
+ * comparison, one or two levels finer than the answer, instead of an
+ * extrapolation from coarser ones, which cannot know where a fast
+ * pre-asymptotic rate slows down. */
 #include <config.h>
 
 #include <math.h>
@@ -27,6 +28,11 @@
 #include "util/cputime.h"
 #include "util/error_util.h"
 
+/* Rows of a trial path: the case's own when it has fewer, else evenly
+ * spaced, which is enough to see an error that varies smoothly along the
+ * path, and saves the solves of a fine output grid (at 1 deg over 90 deg
+ * the trials cost a quarter). */
+#define TRIAL_ROWS 24
 /* Most control points per beam the search goes to. */
 #define ACCURACY_MAX_CP 4096
 /* Levels kept (n0 2^k up to the limit). */
@@ -77,8 +83,11 @@ static int trial_run(const fz_case *c, const fz_hinge_type *type,
   *lscale = fz_model_length_scale(m);
   opt.kind = FZ_SOLVER_STATIC;
   t->n = 0;
-  rc = fz_static_run(m, &opt, &c->drive, c->output.every_deg, 0, collect, t,
-                     NULL, err);
+  rc = fz_static_run(
+      m, &opt, &c->drive,
+      fmax(c->output.every_deg,
+           fabs(c->drive.to_deg - c->drive.from_deg) / TRIAL_ROWS),
+      0, collect, t, NULL, err);
   fz_model_free(m);
   return rc;
 }
@@ -102,24 +111,32 @@ static void compare(const trial *a, const trial *b, double lscale, double *et,
   *ez /= lscale;
 }
 
-/* Richardson's estimate of the finer level's error from the last two
- * differences (e_prev: between levels k-2 and k-1; e: k-1 and k), the rate
- * clipped to [1, (p + 1)/2]: the observed one runs ahead of the asymptotic
- * one before it settles (the notch hinges' ends, where t' is infinite,
- * converge more slowly than the degree promises), and a rate taken too
- * high makes the estimate optimistic; at half the degree's it stays within
- * a factor of 10 of the true error either way (RESULTS.md). Below
- * ROUNDOFF the differences are the solver's own noise. */
+/* The error of level j from the differences e[0..K-1] between levels
+ * 0..K: what remains to be added from j onwards, the known differences
+ * e[j] + ... + e[K-1] plus the tail beyond level K, extrapolated from the
+ * last rate r = log2(e[K-2] / e[K-1]) as e[K-1] / (2^r - 1), r clipped to
+ * [1, (p + 1)/2]. The known part is measured, not extrapolated, so a
+ * level two or more below the finest is estimated within a few per cent
+ * whatever the rate (the next differences are far smaller when the rate
+ * is high); only the tail needs the rate, and at half the degree's it
+ * stays honest where the observed rate runs ahead of the asymptotic one
+ * (the notches' ends, where t' is infinite). Below ROUNDOFF the
+ * differences are the solver's own noise. */
 #define ROUNDOFF 1e-12
-static double richardson(double e_prev, double e, int degree, double *rate) {
-  double r = e_prev > 0.0 && e > 0.0 ? log2(e_prev / e) : 0.5 * (degree + 1);
+static double level_estimate(const double *e, int j, int K, int degree,
+                             double *rate) {
+  double sum = 0.0, r = 1.0;
+  for (int i = j; i < K; ++i)
+    sum += e[i];
+  if (K >= 2 && e[K - 2] > 0.0 && e[K - 1] > 0.0)
+    r = log2(e[K - 2] / e[K - 1]);
   if (!(r >= 1.0))
     r = 1.0;
   if (r > 0.5 * (degree + 1))
     r = 0.5 * (degree + 1);
   if (rate)
     *rate = r;
-  return fmax(e / (pow(2.0, r) - 1.0), ROUNDOFF);
+  return fmax(sum + e[K - 1] / (pow(2.0, r) - 1.0), ROUNDOFF);
 }
 
 int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
@@ -130,7 +147,8 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
   const double tol = adapt ? d->accuracy : 0.0;
   const double t0 = fz_threadtime();
   const int n0 = d->control_points;
-  int k, rc = 0, levels = adapt ? MAX_LEVELS : 3;
+  int k, rc = 0, levels = adapt ? MAX_LEVELS : 3, best = -1;
+  double best_est = HUGE_VAL;
   memset(t, 0, sizeof t);
   memset(acc, 0, sizeof *acc);
   acc->target = tol;
@@ -138,10 +156,8 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     fz_discretization dk = *d;
     double ls;
     dk.control_points = level_cp(n0, k);
-    if (dk.control_points > ACCURACY_MAX_CP) {
-      levels = k;
+    if (dk.control_points > ACCURACY_MAX_CP)
       break;
-    }
     if ((rc = trial_run(c, type, params, &dk, &t[k], &ls, err)) < 0) {
       fz_error_prefix(err, "at %d control points: ", dk.control_points);
       goto done;
@@ -154,41 +170,44 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     compare(&t[k - 1], &t[k], lscale, &et[k - 1], &ez[k - 1]);
     acc->level_torque[k - 1] = et[k - 1];
     acc->level_position[k - 1] = ez[k - 1];
-    if (k >= 2) {
-      /* The error of level k - 1 or k, by Richardson on the rates. */
-      const double dt = richardson(et[k - 2], et[k - 1], d->degree, NULL);
-      const double dz = richardson(ez[k - 2], ez[k - 1], d->degree, &acc->rate);
-      if (adapt && fmax(dt, dz) <= tol) {
-        acc->control_points = acc->level_cp[k];
+    if (k < 2)
+      continue;
+    /* The coarsest level whose estimate meets the target; an estimate
+     * alone is of level 0. */
+    for (int j = 0; j < (adapt ? k : 1); ++j) {
+      double r;
+      const double dt = level_estimate(et, j, k, d->degree, NULL);
+      const double dz = level_estimate(ez, j, k, d->degree, &r);
+      if (fmax(dt, dz) < best_est || !adapt) {
+        best_est = fmax(dt, dz);
+        best = j;
         acc->torque_rel = dt;
         acc->position_rel = dz;
+        acc->rate = r;
+      }
+      if (adapt && fmax(dt, dz) <= tol) {
         acc->reached = 1;
         break;
       }
-      acc->control_points = acc->level_cp[k];
-      acc->torque_rel = dt;
-      acc->position_rel = dz;
     }
+    if (acc->reached)
+      break;
   }
   if (!adapt) {
-    /* The given level's own error: its difference to the next, grown by
-     * the same rate (e_0 (1 + 1/(2^r - 1))). */
-    if (acc->levels >= 3) {
-      double r;
-      acc->torque_rel = et[0] + richardson(et[0], et[1], d->degree, NULL);
-      acc->position_rel = ez[0] + richardson(ez[0], ez[1], d->degree, &r);
-      acc->rate = r;
-    } else if (acc->levels == 2) {
+    if (acc->levels == 2) { /* the limit of control points: one difference */
       acc->torque_rel = et[0];
       acc->position_rel = ez[0];
     }
     acc->control_points = n0;
     acc->reached = 1;
-  } else if (!acc->reached && acc->levels >= 1) {
-    acc->control_points = acc->level_cp[acc->levels - 1];
+  } else {
+    acc->control_points = best >= 0     ? acc->level_cp[best]
+                          : acc->levels ? acc->level_cp[acc->levels - 1]
+                                        : n0;
   }
-  acc->method = "comparison with doubled control points, Richardson's "
-                "extrapolation of the observed rate";
+  acc->method = "comparison with doubled control points: the differences "
+                "to the finer levels, and the rest extrapolated from the "
+                "observed rate";
 done:
   for (int i = 0; i < MAX_LEVELS; ++i)
     free(t[i].v);

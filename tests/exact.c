@@ -92,3 +92,38 @@ void fz_exact_tip(const fz_exact *e, double theta, double z[2], double dz[2],
     d2z[1] = out[5];
   }
 }
+
+/* Errors of a run's rows against the exact solution; see exact.h. */
+int fz_exact_run_errors(const fz_run_result *res, const fz_case *c,
+                        const fz_hinge_type *type, const double A[2],
+                        double length, double *et, double *ez) {
+  fz_error err = {0};
+  const fz_discretization d = {8, 3, 4, FZ_KNOTS_UNIFORM, 0, 0.0, 0};
+  const double deg = 3.14159265358979323846 / 180.0;
+  const int st = fz_quantity_slot(fz_quantity_by_bit(FZ_Q_TORQUE));
+  const int sz = fz_quantity_slot(fz_quantity_by_bit(FZ_Q_REFERENCE_POINT));
+  fz_model *m;
+  fz_exact ex;
+  double tmax = 0.0;
+  *et = *ez = NAN;
+  if (!res->nsamples ||
+      !(m = fz_model_new(type, res->params, &c->material, c->depth, &d, &err)))
+    return -1;
+  fz_exact_init(&ex, m, 0, A);
+  *et = *ez = 0.0;
+  for (size_t i = 0; i < res->nsamples; ++i)
+    tmax =
+        fmax(tmax, fabs(fz_exact_torque(&ex, res->samples[i].theta_deg * deg)));
+  for (size_t i = 0; i < res->nsamples; ++i) {
+    const double th = res->samples[i].theta_deg * deg, *v = res->samples[i].v;
+    double z[2];
+    fz_exact_tip(&ex, th, z, NULL, NULL);
+    /* NaN must not vanish in fmax: it is an error, not zero. */
+    const double dt = fabs(v[st] - fz_exact_torque(&ex, th)) / tmax;
+    const double dz = hypot(v[sz] - z[0], v[sz + 1] - z[1]) / length;
+    *et = isnan(dt) || isnan(*et) ? NAN : fmax(*et, dt);
+    *ez = isnan(dz) || isnan(*ez) ? NAN : fmax(*ez, dz);
+  }
+  fz_model_free(m);
+  return 0;
+}

@@ -7,6 +7,8 @@
 #define FZ_TESTS_EXACT_H
 
 #include <flexzoo/model.h>
+#include <flexzoo/run.h>
+#include <flexzoo/scenario.h>
 
 typedef struct fz_exact {
   const fz_model *m;
@@ -26,5 +28,15 @@ double fz_exact_torque(const fz_exact *e, double theta);
  * mm/rad^2); any output may be NULL. */
 void fz_exact_tip(const fz_exact *e, double theta, double z[2], double dz[2],
                   double d2z[2]);
+
+/* The largest errors over the rows of @p res (a run of case @p c of the
+ * single-beam hinge @p type, with the torque and reference_point
+ * quantities, its beam from A along +x) against the exact solution: the
+ * torque relative to the exact torque's largest magnitude on the path, the
+ * body-2 point relative to @p length (mm). NaN when a row is not finite;
+ * -1 when there are no rows. */
+int fz_exact_run_errors(const fz_run_result *res, const fz_case *c,
+                        const fz_hinge_type *type, const double A[2],
+                        double length, double *et, double *ez);
 
 #endif

@@ -25,7 +25,7 @@ rounds=${ROUNDS:-15}
 work=$out/quantities
 mkdir -p "$work"
 
-conv=$here/../../share/scenarios/converged.yaml
+conv=$here/../../share/scenarios/converged-fixed.yaml
 i=0
 for q in "torque" "torque, stress" "torque, stress, shape"; do
   i=$((i + 1))

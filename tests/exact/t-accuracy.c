@@ -80,35 +80,12 @@ static const struct {
 
 /* True errors of run r against the exact solution of its geometry. */
 static void true_errors(const run *r, int h, double *et, double *ez) {
-  fz_error err = {0};
   const fz_plugin_entry *pe = fz_registry_find(reg, singles[h].plugin);
-  const fz_discretization d = {8, 3, 4, FZ_KNOTS_UNIFORM, 0, 0.0, 0};
-  const fz_case *c = &r->sc->cases[0];
-  fz_model *m;
-  fz_exact ex;
   const double A[2] = {100.0 - 0.5 * singles[h].gap, 0.0};
-  double tmax = 0.0;
   *et = *ez = NAN;
-  if (!pe || !(m = fz_model_new(pe->type, r->res.params, &c->material, c->depth,
-                                &d, &err)))
-    return;
-  fz_exact_init(&ex, m, 0, A);
-  *et = *ez = 0.0;
-  for (size_t i = 0; i < r->res.nsamples; ++i)
-    tmax = fmax(tmax,
-                fabs(fz_exact_torque(&ex, r->res.samples[i].theta_deg * DEG)));
-  for (size_t i = 0; i < r->res.nsamples; ++i) {
-    const double th = r->res.samples[i].theta_deg * DEG;
-    double z[2];
-    fz_exact_tip(&ex, th, z, NULL, NULL);
-    *et =
-        fmax(*et, fabs(slot(r, i, FZ_Q_TORQUE)[0] - fz_exact_torque(&ex, th)) /
-                      tmax);
-    *ez = fmax(*ez, hypot(slot(r, i, FZ_Q_REFERENCE_POINT)[0] - z[0],
-                          slot(r, i, FZ_Q_REFERENCE_POINT)[1] - z[1]) /
-                        singles[h].gap);
-  }
-  fz_model_free(m);
+  if (pe)
+    fz_exact_run_errors(&r->res, &r->sc->cases[0], pe->type, A, singles[h].gap,
+                        et, ez);
 }
 
 static void single_beams(void) {
