@@ -30,9 +30,10 @@
 
 /* Rows of a trial path: the case's own when it has fewer, else evenly
  * spaced, which is enough to see an error that varies smoothly along the
- * path, and saves the solves of a fine output grid (at 1 deg over 90 deg
- * the trials cost a quarter). */
-#define TRIAL_ROWS 24
+ * path, and saves the solves of a fine output grid; the trial's steps may
+ * be as long as its rows (Newton shortens them where it must). At 1 deg
+ * over 90 deg a trial costs an eighth of the answer's run. */
+#define TRIAL_ROWS 12
 /* Most control points per beam the search goes to. */
 #define ACCURACY_MAX_CP 4096
 /* Levels kept (n0 2^k up to the limit). */
@@ -75,6 +76,9 @@ static int level_cp(int n0, int k) {
 static int trial_run(const fz_case *c, const fz_hinge_type *type,
                      const double *params, const fz_discretization *d, trial *t,
                      double *lscale, fz_error *err) {
+  const double every =
+      fmax(c->output.every_deg,
+           fabs(c->drive.to_deg - c->drive.from_deg) / TRIAL_ROWS);
   fz_solver_options opt = c->solver;
   fz_model *m = fz_case_model(c, type, params, d, 0, err);
   int rc;
@@ -82,12 +86,9 @@ static int trial_run(const fz_case *c, const fz_hinge_type *type,
     return -1;
   *lscale = fz_model_length_scale(m);
   opt.kind = FZ_SOLVER_STATIC;
+  opt.max_step_deg = fmax(opt.max_step_deg, every);
   t->n = 0;
-  rc = fz_static_run(
-      m, &opt, &c->drive,
-      fmax(c->output.every_deg,
-           fabs(c->drive.to_deg - c->drive.from_deg) / TRIAL_ROWS),
-      0, collect, t, NULL, err);
+  rc = fz_static_run(m, &opt, &c->drive, every, 0, collect, t, NULL, err);
   fz_model_free(m);
   return rc;
 }
@@ -170,10 +171,11 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     compare(&t[k - 1], &t[k], lscale, &et[k - 1], &ez[k - 1]);
     acc->level_torque[k - 1] = et[k - 1];
     acc->level_position[k - 1] = ez[k - 1];
-    if (k < 2)
+    /* The coarsest level whose estimate meets the target (from one
+     * difference on, the tail at the slowest rate allowed); an estimate
+     * alone is of level 0, from two. */
+    if (!adapt && k < 2)
       continue;
-    /* The coarsest level whose estimate meets the target; an estimate
-     * alone is of level 0. */
     for (int j = 0; j < (adapt ? k : 1); ++j) {
       double r;
       const double dt = level_estimate(et, j, k, d->degree, NULL);

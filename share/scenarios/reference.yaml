@@ -37,10 +37,28 @@ defaults:
   section:
     depth: 1          # out-of-plane thickness of the beams, mm, > 0 (default 1)
   discretization:
-    control_points: 6 # B-spline control points per beam, > degree, <= 10000 (default 6)
-    degree: 3         # B-spline degree, 2..10 (default 3)
-    quadrature: 4     # Gauss points per knot span, 1..20 (default 4)
-    knots: uniform    # uniform (paper) | graded (by compliance) (default uniform)
+    accuracy: 1e-6    # 1e-12..1e-2: flexzoo chooses the control points per beam
+                      # (11, 21, 41, ... by doubling, at most 4096) until the
+                      # estimated error of the torque (relative to its largest
+                      # magnitude on the path) and of body 2's reference point
+                      # (relative to the hinge's size) is below it; CASE.json:
+                      # error_estimate; a warning when it is not reached
+                      # (default 1e-6 when control_points is not given; not
+                      # together with control_points)
+    # control_points: 6  # fixed B-spline control points per beam, > degree,
+                      # <= 10000, instead of accuracy (the paper's: 6, with
+                      # degree 3, quadrature 4, knots uniform, which are then
+                      # the defaults of the three keys below)
+    degree: 5         # B-spline degree, 2..10 (default 5 with accuracy, 3 with
+                      # control_points)
+    quadrature: 6     # Gauss points per knot span, 1..20 (default degree + 1
+                      # with accuracy, 4 with control_points)
+    knots: graded     # uniform (paper) | graded: by the thickness law, with
+                      # the breakpoints its plugin declares (default graded
+                      # with accuracy, uniform with control_points)
+    estimate: false   # with control_points: estimate their error from runs
+                      # at 2x and 4x the control points, CASE.json
+                      # error_estimate (default false)
     membrane_quadrature: 0  # Gauss points per span for the axial-strain term,
                       # 0..20; 0: the same rule as the rest (default 0). A
                       # smaller rule (degree - 1 points) removes membrane

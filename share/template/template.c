@@ -106,6 +106,20 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
     return rc;
   if ((rc = api->set_pivot(b, pivot, err)) < 0)
     return rc;
+  /* A law that is not smooth says where (ABI 1.1), so that graded knots
+   * and accuracy requests converge at the degree's rate: FZ_BREAK_THICKNESS
+   * where t jumps, FZ_BREAK_SLOPE where t' jumps, FZ_BREAK_CURVATURE where
+   * t'' jumps (a fillet meeting a flat), FZ_BREAK_SINGULAR where t' is
+   * infinite (a circular cut meeting a body, at 0 or 1). The parabola is
+   * smooth and declares nothing; a circular notch would say
+   *
+   *   if (FZ_API_HAS(api, add_breakpoint) &&
+   *       ((rc = api->add_breakpoint(b, s, 0.0, FZ_BREAK_SINGULAR, err)) < 0 ||
+   *        (rc = api->add_breakpoint(b, s, 1.0, FZ_BREAK_SINGULAR, err)) < 0))
+   *     return rc;
+   *
+   * (FZ_API_HAS: the engine running the plugin may be older than the
+   * header it was built with.) */
   return 0;
 }
 

@@ -169,6 +169,21 @@ static void test_share(void) {
     fz_case d;
     fz_case_defaults(&d);
     const fz_case *c = &s->cases[0];
+    /* A case that says nothing of its discretisation: accuracy 1e-6. */
+    {
+      static const char plain[] =
+          "flexzoo: 1\ncases:\n  - {name: leaf, hinge: {plugin: leaf}}\n";
+      fz_scenario *p = fz_scenario_parse("plain.yaml", plain,
+                                         sizeof plain - 1, &err);
+      if (p) {
+        d.disc = p->cases[0].disc;
+        fz_scenario_free(p);
+      }
+    }
+    tap_ok(d.disc.accuracy == 1e-6 && d.disc.degree == 5 &&
+               d.disc.quadrature == 6 && d.disc.knots == FZ_KNOTS_GRADED,
+           "no discretisation given: accuracy 1e-6, degree 5, 6 Gauss "
+           "points, graded knots");
     tap_ok(
         s->ncases == 1 && strcmp(c->name, "leaf") == 0 &&
             strcmp(c->plugin, "leaf") == 0 && c->material.E == d.material.E &&
@@ -963,7 +978,7 @@ static void test_hostile_more(void) {
 }
 
 int main(void) {
-  tap_plan(160 + 32);
+  tap_plan(161 + 32);
   test_share();
   test_defaults();
   test_merge();
