@@ -17,6 +17,7 @@
 #include <config.h>
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -121,11 +122,15 @@ static void compare(const trial *a, const trial *b, double lscale, double *et,
  * whatever the rate (the next differences are far smaller when the rate
  * is high); only the tail needs the rate, and at half the degree's it
  * stays honest where the observed rate runs ahead of the asymptotic one
- * (the notches' ends, where t' is infinite). Below ROUNDOFF the
- * differences are the solver's own noise. */
+ * (the notches' ends, where t' is infinite). Below @p floor the
+ * differences say nothing: Newton's tolerance leaves an error that every
+ * level shares (the trials take the same steps), invisible to their
+ * differences (measured: the circular hinge's levels agreed to 1e-12 at
+ * 1281 control points while all were 3.9e-11 off the exact answer at
+ * solver.tolerance 1e-10). */
 #define ROUNDOFF 1e-12
 static double level_estimate(const double *e, int j, int K, int degree,
-                             double *rate) {
+                             double floor, double *rate) {
   double sum = 0.0, r = 1.0;
   for (int i = j; i < K; ++i)
     sum += e[i];
@@ -137,7 +142,7 @@ static double level_estimate(const double *e, int j, int K, int degree,
     r = 0.5 * (degree + 1);
   if (rate)
     *rate = r;
-  return fmax(sum + e[K - 1] / (pow(2.0, r) - 1.0), ROUNDOFF);
+  return fmax(sum + e[K - 1] / (pow(2.0, r) - 1.0), floor);
 }
 
 int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
@@ -146,6 +151,7 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
   trial t[MAX_LEVELS];
   double et[MAX_LEVELS], ez[MAX_LEVELS], lscale = 1.0;
   const double tol = adapt ? d->accuracy : 0.0;
+  const double floor = fmax(ROUNDOFF, 0.5 * c->solver.tolerance);
   const double t0 = fz_threadtime();
   const int n0 = d->control_points;
   int k, rc = 0, levels = adapt ? MAX_LEVELS : 3, best = -1;
@@ -157,9 +163,28 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     fz_discretization dk = *d;
     double ls;
     dk.control_points = level_cp(n0, k);
-    if (dk.control_points > ACCURACY_MAX_CP)
+    if (dk.control_points > ACCURACY_MAX_CP) {
+      snprintf(acc->limit, sizeof acc->limit,
+               "%d control points per beam are the most the search tries",
+               ACCURACY_MAX_CP);
       break;
+    }
     if ((rc = trial_run(c, type, params, &dk, &t[k], &ls, err)) < 0) {
+      if (adapt && best >= 0) {
+        /* Past what double precision resolves (the KKT matrix's
+         * conditioning grows with the control points): the levels so far
+         * stand, and the search stops with its best estimate. */
+        const char *why = err ? err->msg : "";
+        const char *cut = strstr(why, " (");
+        snprintf(acc->limit, sizeof acc->limit,
+                 "the trial at %d control points failed: %.*s",
+                 dk.control_points,
+                 (int)(cut ? cut - why : (ptrdiff_t)strlen(why)), why);
+        if (err)
+          err->status = 0;
+        rc = 0;
+        break;
+      }
       fz_error_prefix(err, "at %d control points: ", dk.control_points);
       goto done;
     }
@@ -178,8 +203,8 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
       continue;
     for (int j = 0; j < (adapt ? k : 1); ++j) {
       double r;
-      const double dt = level_estimate(et, j, k, d->degree, NULL);
-      const double dz = level_estimate(ez, j, k, d->degree, &r);
+      const double dt = level_estimate(et, j, k, d->degree, floor, NULL);
+      const double dz = level_estimate(ez, j, k, d->degree, floor, &r);
       if (fmax(dt, dz) < best_est || !adapt) {
         best_est = fmax(dt, dz);
         best = j;
@@ -194,6 +219,13 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     }
     if (acc->reached)
       break;
+    if (adapt && best_est <= floor) {
+      snprintf(acc->limit, sizeof acc->limit,
+               "the estimate is at its floor, half the solver's tolerance "
+               "(%g; a smaller solver.tolerance lowers it)",
+               floor);
+      break;
+    }
   }
   if (!adapt) {
     if (acc->levels == 2) { /* the limit of control points: one difference */

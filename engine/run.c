@@ -480,10 +480,10 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
       if (!res->accuracy.reached)
         warn(res, "accuracy",
              "the accuracy %g was not reached: the estimate is %.2g (torque) "
-             "and %.2g (position) at %d control points per beam, the most "
-             "the search tries",
+             "and %.2g (position) at %d control points per beam, the best "
+             "found: %s",
              d.accuracy, res->accuracy.torque_rel, res->accuracy.position_rel,
-             res->accuracy.control_points);
+             res->accuracy.control_points, res->accuracy.limit);
     }
     res->time_build += fz_threadtime() - t0;
   }

@@ -76,6 +76,9 @@ typedef struct fz_accuracy {
   int level_cp[16];
   double level_torque[16], level_position[16]; /**< differences between
                                                      successive levels */
+  char limit[320]; /**< why the search stopped short of the target ("" when
+                        it did not): the most control points it tries, or
+                        a finer trial that failed (round-off) */
 } fz_accuracy;
 
 /** Everything a case run produced. */

@@ -190,6 +190,35 @@ static void paper_estimate(void) {
   run_free(&r);
 }
 
+/* A target below what double precision resolves: the search stops at its
+ * best, says why, and the answer is as good as its estimate says. */
+static void unreachable(void) {
+  char yaml[1024];
+  run r;
+  double et, ez;
+  int w;
+  snprintf(yaml, sizeof yaml, CASE_YAML, "circular", "", "accuracy: 1e-12");
+  run_yaml(&r, yaml);
+  if (!tap_ok(r.ok, "accuracy 1e-12 on the circular hinge runs")) {
+    run_free(&r);
+    return;
+  }
+  true_errors(&r, 2, &et, &ez);
+  for (w = 0; w < r.res.nwarnings; ++w)
+    if (strstr(r.res.warnings[w], "1e-12 was not reached"))
+      break;
+  tap_ok(!r.res.accuracy.reached && w < r.res.nwarnings,
+         "accuracy 1e-12 is not reached, and a warning says so: %s",
+         w < r.res.nwarnings ? r.res.warnings[w] : "(none)");
+  tap_ok(fmax(et, ez) <= 10.0 * fmax(r.res.accuracy.torque_rel,
+                                     r.res.accuracy.position_rel),
+         "its best answer (%d control points) is within 10x of its estimate: "
+         "true %.2e, estimated %.2e",
+         r.res.accuracy.control_points, fmax(et, ez),
+         fmax(r.res.accuracy.torque_rel, r.res.accuracy.position_rel));
+  run_free(&r);
+}
+
 static void refusals(void) {
   fz_error err = {0};
   const char *y = "flexzoo: 1\ncases:\n  - name: c\n    hinge: {plugin: leaf}\n"
@@ -211,6 +240,7 @@ int main(void) {
   single_beams();
   crosses();
   paper_estimate();
+  unreachable();
   refusals();
   fz_registry_free(reg);
   tap_plan(tap_count_);
