@@ -137,7 +137,7 @@ AM_TESTS_ENVIRONMENT = \
 	FZ_TOP_SRCDIR='$(abs_top_srcdir)'; export FZ_TOP_SRCDIR; \
 	FZ_TOP_BUILDDIR='$(abs_top_builddir)'; export FZ_TOP_BUILDDIR; \
 	CC='$(CC)'; export CC;
-noinst_HEADERS += tests/tap.h tests/exact.h
+noinst_HEADERS += tests/tap.h tests/exact.h tests/caserun.h
 EXTRA_DIST += tests/tap.sh
 TEST_LDADD = libflexzoo.la $(GSL_LIBS) $(LIBM)
 # Tests of internals link the engine's convenience library (libflexzoo

@@ -228,12 +228,17 @@ int fz_case_accuracy(const fz_case *c, const fz_hinge_type *type,
     }
   }
   if (!adapt) {
-    if (acc->levels == 2) { /* the limit of control points: one difference */
-      acc->torque_rel = et[0];
-      acc->position_rel = ez[0];
+    /* Short of the three levels (2n or 4n beyond the search's limit): from
+     * one difference, the tail at the slowest rate, or none at all. */
+    if (acc->levels == 2) {
+      acc->torque_rel = level_estimate(et, 0, 1, d->degree, floor, NULL);
+      acc->position_rel =
+          level_estimate(ez, 0, 1, d->degree, floor, &acc->rate);
+    } else if (acc->levels < 2) {
+      acc->torque_rel = acc->position_rel = acc->rate = NAN;
     }
     acc->control_points = n0;
-    acc->reached = 1;
+    acc->reached = acc->levels >= 2;
   } else {
     acc->control_points = best >= 0     ? acc->level_cp[best]
                           : acc->levels ? acc->level_cp[acc->levels - 1]

@@ -468,6 +468,13 @@ int fz_case_solve(const fz_case *c, fz_model *m, const char *file,
       return -1;
     }
     res->accuracy.done = 1;
+    if (d.accuracy <= 0.0 && res->accuracy.limit[0])
+      warn(res, "accuracy",
+           "the error estimate of %d control points per beam %s: %s",
+           d.control_points,
+           res->accuracy.reached ? "rests on one comparison"
+                                 : "could not be made",
+           res->accuracy.limit);
     if (d.accuracy > 0.0) {
       if (!(own = fz_case_model(c, res->type, res->params, &d, needs_mass(c),
                                 err))) {

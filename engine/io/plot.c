@@ -394,7 +394,14 @@ static void fig8_stiffness(FILE *f, const figure *fig, const plotted *p,
               "kmin = STATS_min < kmin ? STATS_min : kmin\n"
               "kmax = STATS_max > kmax ? STATS_max : kmax\n",
               p[i].c->name);
-  fputs("if (kmin > 0 && kmax > 30*kmin) set logscale y\n\n"
+  fputs("if (kmin > 0 && kmax > 30*kmin) set logscale y\n"
+        "# A converged stiffness that is constant varies by round-off "
+        "(1e-9): the\n"
+        "# axis spans at least 2 % of it, so that it is drawn as constant.\n"
+        "kc = 0.5*(kmin + kmax)\n"
+        "if (!(kmin > 0 && kmax > 30*kmin) && kmax - kmin < 0.02*abs(kc) && "
+        "kc != 0) \\\n"
+        "  set yrange [kc - 0.01*abs(kc) : kc + 0.01*abs(kc)]\n\n"
         "set title \"Equivalent stiffness k = dT/dθ\"\n"
         "set xlabel \"relative rotation θ (deg)\"\n"
         "set ylabel \"k (N mm/rad)\"\n\n",

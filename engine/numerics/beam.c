@@ -269,9 +269,11 @@ static int knots_graded(fz_beam *bm, const fz_beam_break *breaks, int nbreaks,
   int *cnt = NULL, k, i, pos;
   grading g;
 
-  if (nbreaks > MAX_BREAKS)
-    return fz_error_set(
-        err, -1, "spline %s: too many junctions and breakpoints", bm->label);
+  if (nbreaks > MAX_BREAKS || nsingular > MAX_BREAKS)
+    return fz_error_set(err, -1,
+                        "spline %s: more than %d junctions and breakpoints, "
+                        "or singular points",
+                        bm->label, MAX_BREAKS);
   for (k = 0; k < nbreaks; ++k)
     need += breaks[k].mult;
   simple = n - need;
@@ -318,8 +320,6 @@ static int knots_graded(fz_beam *bm, const fz_beam_break *breaks, int nbreaks,
       M[i] = M[i - 1] + w / GRADE_SAMPLES;
     }
   }
-  if (nsingular > MAX_BREAKS)
-    nsingular = MAX_BREAKS;
   g.M = M;
   g.singular = singular;
   g.nsingular = nsingular;

@@ -21,6 +21,7 @@
 #include <flexzoo/run.h>
 #include <flexzoo/scenario.h>
 
+#include "../caserun.h"
 #include "../exact.h"
 #include "../tap.h"
 
@@ -28,33 +29,10 @@
 
 static fz_registry *reg;
 
-typedef struct run {
-  fz_scenario *sc;
-  fz_run_result res;
-  fz_error err;
-  int ok;
-} run;
+typedef case_run run;
 
 static void run_yaml(run *r, const char *yaml) {
-  memset(r, 0, sizeof *r);
-  r->sc = fz_scenario_parse("t-accuracy.yaml", yaml, strlen(yaml), &r->err);
-  if (!r->sc || r->sc->ncases != 1) {
-    tap_diag("scenario: %s", r->err.msg);
-    return;
-  }
-  r->ok = fz_case_run(&r->sc->cases[0], reg, "t-accuracy.yaml", &r->res,
-                      &r->err) == 0;
-  if (!r->ok)
-    tap_diag("run: %s", r->err.msg);
-}
-
-static void run_free(run *r) {
-  fz_run_result_clear(&r->res);
-  fz_scenario_free(r->sc);
-}
-
-static const double *slot(const run *r, size_t i, unsigned q) {
-  return r->res.samples[i].v + fz_quantity_slot(fz_quantity_by_bit(q));
+  case_run_yaml(r, reg, "t-accuracy.yaml", yaml);
 }
 
 #define CASE_YAML                                                              \
@@ -102,7 +80,7 @@ static void single_beams(void) {
       if (!r.ok) {
         tap_ok(0, "%s {%s}, accuracy %g: ran", singles[h].plugin,
                singles[h].params, acc[a]);
-        run_free(&r);
+        case_run_free(&r);
         continue;
       }
       true_errors(&r, (int)h, &et, &ez);
@@ -120,7 +98,7 @@ static void single_beams(void) {
                "more than 10x (true %.2e)",
                singles[h].plugin, singles[h].params, acc[a], est, tru);
       }
-      run_free(&r);
+      case_run_free(&r);
     }
 }
 
@@ -143,16 +121,16 @@ static void crosses(void) {
       snprintf(yaml, sizeof yaml, CASE_YAML, plugins[h], "", disc);
       run_yaml(&f, yaml);
       for (size_t i = 0; r.ok && f.ok && i < f.res.nsamples; ++i)
-        tmax = fmax(tmax, fabs(slot(&f, i, FZ_Q_TORQUE)[0]));
+        tmax = fmax(tmax, fabs(case_run_slot(&f, i, FZ_Q_TORQUE)[0]));
       for (size_t i = 0;
            r.ok && f.ok && i < f.res.nsamples && i < r.res.nsamples; ++i) {
-        et = fmax(et, fabs(slot(&r, i, FZ_Q_TORQUE)[0] -
-                           slot(&f, i, FZ_Q_TORQUE)[0]) /
+        et = fmax(et, fabs(case_run_slot(&r, i, FZ_Q_TORQUE)[0] -
+                           case_run_slot(&f, i, FZ_Q_TORQUE)[0]) /
                           tmax);
-        ez = fmax(ez, hypot(slot(&r, i, FZ_Q_REFERENCE_POINT)[0] -
-                                slot(&f, i, FZ_Q_REFERENCE_POINT)[0],
-                            slot(&r, i, FZ_Q_REFERENCE_POINT)[1] -
-                                slot(&f, i, FZ_Q_REFERENCE_POINT)[1]) /
+        ez = fmax(ez, hypot(case_run_slot(&r, i, FZ_Q_REFERENCE_POINT)[0] -
+                                case_run_slot(&f, i, FZ_Q_REFERENCE_POINT)[0],
+                            case_run_slot(&r, i, FZ_Q_REFERENCE_POINT)[1] -
+                                case_run_slot(&f, i, FZ_Q_REFERENCE_POINT)[1]) /
                           100.0);
       }
       tap_ok(r.ok && f.ok && r.res.accuracy.reached && et <= acc[a] &&
@@ -161,8 +139,8 @@ static void crosses(void) {
              "(torque), %.2e (point); estimated %.2e, %.2e",
              plugins[h], acc[a], n, et, ez, r.res.accuracy.torque_rel,
              r.res.accuracy.position_rel);
-      run_free(&r);
-      run_free(&f);
+      case_run_free(&r);
+      case_run_free(&f);
     }
 }
 
@@ -177,7 +155,7 @@ static void paper_estimate(void) {
   run_yaml(&r, yaml);
   if (!r.ok) {
     tap_ok(0, "the paper's circular hinge with estimate: true ran");
-    run_free(&r);
+    case_run_free(&r);
     return;
   }
   true_errors(&r, 2, &et, &ez);
@@ -187,7 +165,7 @@ static void paper_estimate(void) {
          "estimate: true on the paper's circular hinge: torque error "
          "estimated %.3g, true %.3g (point: %.3g, true %.3g)",
          r.res.accuracy.torque_rel, et, r.res.accuracy.position_rel, ez);
-  run_free(&r);
+  case_run_free(&r);
 }
 
 /* A target below what double precision resolves: the search stops at its
@@ -200,7 +178,7 @@ static void unreachable(void) {
   snprintf(yaml, sizeof yaml, CASE_YAML, "circular", "", "accuracy: 1e-12");
   run_yaml(&r, yaml);
   if (!tap_ok(r.ok, "accuracy 1e-12 on the circular hinge runs")) {
-    run_free(&r);
+    case_run_free(&r);
     return;
   }
   true_errors(&r, 2, &et, &ez);
@@ -216,7 +194,27 @@ static void unreachable(void) {
          "true %.2e, estimated %.2e",
          r.res.accuracy.control_points, fmax(et, ez),
          fmax(r.res.accuracy.torque_rel, r.res.accuracy.position_rel));
-  run_free(&r);
+  case_run_free(&r);
+}
+
+/* estimate: true where 2n is beyond the search's limit: no estimate, said
+ * so, and no number that looks like one. */
+static void no_estimate(void) {
+  char yaml[1024];
+  run r;
+  int w;
+  snprintf(yaml, sizeof yaml, CASE_YAML, "leaf", "",
+           "control_points: 3000, degree: 3, estimate: true");
+  run_yaml(&r, yaml);
+  for (w = 0; r.ok && w < r.res.nwarnings; ++w)
+    if (strstr(r.res.warnings[w], "could not be made"))
+      break;
+  tap_ok(r.ok && !r.res.accuracy.reached && isnan(r.res.accuracy.torque_rel) &&
+             isnan(r.res.accuracy.position_rel) && w < r.res.nwarnings,
+         "estimate: true at 3000 control points (6000 beyond the search): no "
+         "estimate, and a warning: %s",
+         r.ok && w < r.res.nwarnings ? r.res.warnings[w] : "(none)");
+  case_run_free(&r);
 }
 
 static void refusals(void) {
@@ -230,10 +228,7 @@ static void refusals(void) {
 }
 
 int main(void) {
-  fz_error err = {0};
-  reg = fz_registry_new(&err);
-  if (!reg || fz_registry_scan(reg, &err) < 0) {
-    tap_ok(0, "registry: %s", err.msg);
+  if (!(reg = case_run_registry())) {
     tap_plan(tap_count_);
     return tap_done();
   }
@@ -241,6 +236,7 @@ int main(void) {
   crosses();
   paper_estimate();
   unreachable();
+  no_estimate();
   refusals();
   fz_registry_free(reg);
   tap_plan(tap_count_);

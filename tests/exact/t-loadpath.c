@@ -25,6 +25,7 @@
 #include <flexzoo/run.h>
 #include <flexzoo/scenario.h>
 
+#include "../caserun.h"
 #include "../tap.h"
 
 #define EI (20000.0 * 8.0 / 12.0)
@@ -150,31 +151,10 @@ static void classical(void) {
 
 /* -------------------------------------------------------------- flexzoo --- */
 
-typedef struct run {
-  fz_scenario *sc;
-  fz_run_result res;
-  fz_error err;
-  int ok;
-} run;
+typedef case_run run;
 
 static void run_yaml(run *r, const char *yaml) {
-  memset(r, 0, sizeof *r);
-  r->sc = fz_scenario_parse("t-loadpath.yaml", yaml, strlen(yaml), &r->err);
-  if (!r->sc || r->sc->ncases != 1)
-    return;
-  r->ok = fz_case_run(&r->sc->cases[0], reg, "t-loadpath.yaml", &r->res,
-                      &r->err) == 0;
-  if (!r->ok)
-    tap_diag("run: %s", r->err.msg);
-}
-
-static void run_free(run *r) {
-  fz_run_result_clear(&r->res);
-  fz_scenario_free(r->sc);
-}
-
-static const double *slot(const run *r, size_t i, unsigned q) {
-  return r->res.samples[i].v + fz_quantity_slot(fz_quantity_by_bit(q));
+  case_run_yaml(r, reg, "t-loadpath.yaml", yaml);
 }
 
 /* PL^2/EI of the rows checked, and the end of the path (10). */
@@ -207,7 +187,7 @@ static void end_loaded(int follower) {
         const double P = lf * Pmax;
         const tip ex = cantilever(P, F0, follower, EA);
         const tip in = cantilever(P, F0, follower, HUGE_VAL);
-        const double *z = slot(&r, i, FZ_Q_REFERENCE_POINT);
+        const double *z = case_run_slot(&r, i, FZ_Q_REFERENCE_POINT);
         const double th = r.res.samples[i].theta_deg * DEG;
         wz = fmax(wz, hypot(z[0] - ex.x, z[1] - ex.y));
         wt = fmax(wt, fabs(th - ex.theta));
@@ -232,7 +212,7 @@ static void end_loaded(int follower) {
          follower ? "follower" : "dead", dz_inext, 2.0 * Pmax / EA * L);
   tap_ok(r.ok && r.res.stats.ncritical == 0, "%s: no critical point on the way",
          follower ? "follower" : "dead");
-  run_free(&r);
+  case_run_free(&r);
 }
 
 static void buckling(void) {
@@ -262,7 +242,7 @@ static void buckling(void) {
          "the path stops before it, straight, never on a buckled branch (%zu "
          "rows, 0 to 0.65)",
          r.ok ? r.res.nsamples : 0);
-  run_free(&r);
+  case_run_free(&r);
 }
 
 /* An axial tension: N = P everywhere, so the allowable load factor is
@@ -283,9 +263,9 @@ static void allowable(void) {
   tap_rel(r.ok ? r.res.allowable_load_factor : NAN, 100.0 * 2.0 / 400.0, 1e-9,
           "400 N of tension, yield 100 MPa: allowable load factor 0.5 "
           "(N / A = 200 MPa at 1)");
-  tap_rel(r.ok ? slot(&r, r.res.nsamples - 1, FZ_Q_STRESS)[0] : NAN, 200.0,
-          1e-9, "and stress_max 200 MPa at load factor 1");
-  run_free(&r);
+  tap_rel(r.ok ? case_run_slot(&r, r.res.nsamples - 1, FZ_Q_STRESS)[0] : NAN,
+          200.0, 1e-9, "and stress_max 200 MPa at load factor 1");
+  case_run_free(&r);
 }
 
 /* A limit point: the two-flexure cross under a compressive force and a
@@ -329,9 +309,9 @@ static void limit_point(void) {
              fabs(c.res.stats.critical[0].parameter - lc) <= 1e-9 * lc,
          "one ending 1e-6 beyond it stops at the same load factor (%.12g)",
          c.ok ? c.res.stats.critical[0].parameter : NAN);
-  run_free(&a);
-  run_free(&b);
-  run_free(&c);
+  case_run_free(&a);
+  case_run_free(&b);
+  case_run_free(&c);
 }
 
 /* solver.continuation: arclength carries the snapping cross past both folds
@@ -417,10 +397,10 @@ static void arclength(void) {
          "arc length: the column's bifurcation is reported and the path stays "
          "on its straight branch to load factor 1 (%zu rows)",
          col.ok ? col.res.nsamples : 0);
-  run_free(&a);
-  run_free(&b);
-  run_free(&r);
-  run_free(&col);
+  case_run_free(&a);
+  case_run_free(&b);
+  case_run_free(&r);
+  case_run_free(&col);
 }
 
 static void refusals(void) {
@@ -469,10 +449,7 @@ static void refusals(void) {
 }
 
 int main(void) {
-  fz_error err = {0};
-  reg = fz_registry_new(&err);
-  if (!reg || fz_registry_scan(reg, &err) < 0) {
-    tap_ok(0, "registry: %s", err.msg);
+  if (!(reg = case_run_registry())) {
     tap_plan(tap_count_);
     return tap_done();
   }

@@ -21,6 +21,7 @@
 #include <flexzoo/run.h>
 #include <flexzoo/scenario.h>
 
+#include "../caserun.h"
 #include "../tap.h"
 
 #define DEG (M_PI / 180.0)
@@ -30,31 +31,14 @@
 
 static fz_registry *reg;
 
-typedef struct run {
-  fz_scenario *sc;
-  fz_run_result res;
-  fz_error err;
-  int ok;
-} run;
+typedef case_run run;
 
 static void run_yaml(run *r, const char *yaml) {
-  memset(r, 0, sizeof *r);
-  r->sc = fz_scenario_parse("t-loads.yaml", yaml, strlen(yaml), &r->err);
-  if (!r->sc || r->sc->ncases != 1) {
-    tap_diag("scenario: %s", r->err.msg);
-    return;
-  }
-  r->ok =
-      fz_case_run(&r->sc->cases[0], reg, "t-loads.yaml", &r->res, &r->err) == 0;
-}
-
-static void run_free(run *r) {
-  fz_run_result_clear(&r->res);
-  fz_scenario_free(r->sc);
+  case_run_yaml(r, reg, "t-loads.yaml", yaml);
 }
 
 static double col(const run *r, size_t i, unsigned q, int k) {
-  return r->res.samples[i].v[fz_quantity_slot(fz_quantity_by_bit(q)) + k];
+  return case_run_slot(r, i, q)[k];
 }
 
 /* The leaf, converged, 0 to 2 deg, with loads (YAML flow sequence). */
@@ -98,7 +82,7 @@ static void preload(void) {
             what);
     if (!r.ok)
       tap_diag("%s", r.err.msg);
-    run_free(&r);
+    case_run_free(&r);
   }
   {
     run a, b;
@@ -110,8 +94,8 @@ static void preload(void) {
            "(%.9g, %.9g against %.9g N mm/rad)",
            a.ok ? col(&a, 0, FZ_Q_STIFFNESS, 0) : NAN,
            b.ok ? col(&b, 0, FZ_Q_STIFFNESS, 0) : NAN, EI / L);
-    run_free(&a);
-    run_free(&b);
+    case_run_free(&a);
+    case_run_free(&b);
   }
 }
 
@@ -133,7 +117,7 @@ static void buckling(void) {
   tap_rel(lf * 20.0, Pc, 1e-8,
           "the critical load it names is the sliding clamp's pi^2 EI/L^2 "
           "(extensible)");
-  run_free(&r);
+  case_run_free(&r);
 }
 
 static void moment(void) {
@@ -149,7 +133,7 @@ static void moment(void) {
          "a moment of 50 N mm on body 2: T = EI theta / L - 50 at 0, 1, 2 deg "
          "(worst %.2e N mm)",
          worst);
-  run_free(&r);
+  case_run_free(&r);
 }
 
 static void guided(void) {
@@ -162,7 +146,7 @@ static void guided(void) {
   tap_rel(r.ok ? col(&r, 0, FZ_Q_REFERENCE_POINT, 1) : NAN,
           F * L * L * L / (12.0 * EI), 1e-6,
           "and the tip rises by F L^3 / (12 EI)");
-  run_free(&r);
+  case_run_free(&r);
   {
     /* The same force 10 mm beyond the tip is the force at the tip and a
      * moment F * 10 at 0 deg. */
@@ -173,8 +157,8 @@ static void guided(void) {
             b.ok ? col(&b, 0, FZ_Q_TORQUE, 0) : NAN, 1e-12,
             "a force at [160, 0] acts as the force at the tip (150, 0) plus "
             "its moment, at 0 deg");
-    run_free(&a);
-    run_free(&b);
+    case_run_free(&a);
+    case_run_free(&b);
   }
 }
 
@@ -215,9 +199,9 @@ static void follower(void) {
   } else {
     tap_ok(0, "follower runs: %s %s %s", a.err.msg, p.err.msg, m.err.msg);
   }
-  run_free(&a);
-  run_free(&p);
-  run_free(&m);
+  case_run_free(&a);
+  case_run_free(&p);
+  case_run_free(&m);
   {
     /* Dead and follower loads differ once body 2 turns. */
     run d, f;
@@ -229,8 +213,8 @@ static void follower(void) {
                fabs(col(&d, 2, FZ_Q_TORQUE, 0) - col(&f, 2, FZ_Q_TORQUE, 0)) >
                    1e-6 * fabs(col(&d, 2, FZ_Q_TORQUE, 0)),
            "dead and follower forces agree at 0 deg and differ at 2 deg");
-    run_free(&d);
-    run_free(&f);
+    case_run_free(&d);
+    case_run_free(&f);
   }
 }
 
@@ -301,9 +285,9 @@ static void preloaded_support(void) {
             sqrt(guided_lateral(P[i]) / (12.0 * EI / (L * L * L))), 1e-6, what);
     if (!r.ok)
       tap_diag("%s", r.err.msg);
-    run_free(&r);
+    case_run_free(&r);
   }
-  run_free(&r0);
+  case_run_free(&r0);
 }
 
 static void errors(void) {
@@ -324,7 +308,7 @@ static void errors(void) {
     tap_ok(!r.ok && strstr(r.err.msg, bad[i].want) &&
                strncmp(r.err.msg, "t-loads.yaml:10:", 16) == 0,
            "loads: %s is refused at its line: %s", bad[i].loads, r.err.msg);
-    run_free(&r);
+    case_run_free(&r);
   }
   {
     fz_error err = {0};
@@ -341,10 +325,7 @@ static void errors(void) {
 }
 
 int main(void) {
-  fz_error err = {0};
-  reg = fz_registry_new(&err);
-  if (!reg || fz_registry_scan(reg, &err) < 0) {
-    tap_ok(0, "registry: %s", err.msg);
+  if (!(reg = case_run_registry())) {
     tap_plan(tap_count_);
     return tap_done();
   }

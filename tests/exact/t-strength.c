@@ -18,6 +18,7 @@
 #include <flexzoo/scenario.h>
 #include <flexzoo/solver.h>
 
+#include "../caserun.h"
 #include "../exact.h"
 #include "../tap.h"
 
@@ -586,10 +587,7 @@ static void warnings(void) {
 }
 
 int main(void) {
-  fz_error err = {0};
-  reg = fz_registry_new(&err);
-  if (!reg || fz_registry_scan(reg, &err) < 0) {
-    tap_ok(0, "registry: %s", err.msg);
+  if (!(reg = case_run_registry())) {
     tap_plan(tap_count_);
     return tap_done();
   }

@@ -20,6 +20,7 @@
 #include <flexzoo/run.h>
 #include <flexzoo/scenario.h>
 
+#include "../caserun.h"
 #include "../tap.h"
 
 #define EI (20000.0 * 8.0 / 12.0)
@@ -28,33 +29,10 @@
 
 static fz_registry *reg;
 
-typedef struct run {
-  fz_scenario *sc;
-  fz_run_result res;
-  fz_error err;
-  int ok;
-} run;
+typedef case_run run;
 
 static void run_yaml(run *r, const char *yaml) {
-  memset(r, 0, sizeof *r);
-  r->sc = fz_scenario_parse("t-support.yaml", yaml, strlen(yaml), &r->err);
-  if (!r->sc || r->sc->ncases != 1) {
-    tap_diag("scenario: %s", r->err.msg);
-    return;
-  }
-  r->ok = fz_case_run(&r->sc->cases[0], reg, "t-support.yaml", &r->res,
-                      &r->err) == 0;
-  if (!r->ok)
-    tap_diag("run: %s", r->err.msg);
-}
-
-static void run_free(run *r) {
-  fz_run_result_clear(&r->res);
-  fz_scenario_free(r->sc);
-}
-
-static const double *slot(const run *r, size_t i, unsigned q) {
-  return r->res.samples[i].v + fz_quantity_slot(fz_quantity_by_bit(q));
+  case_run_yaml(r, reg, "t-support.yaml", yaml);
 }
 
 /* The converged settings of share/scenarios/converged.yaml. */
@@ -105,7 +83,7 @@ static void leaf_exact(void) {
   run r;
   hinge_run(&r, 0, 30, 15, "torque, support_stiffness", "[]");
   for (int k = 0; k < 9; ++k) {
-    const double got = r.ok ? slot(&r, 0, FZ_Q_SUPPORT)[k] : NAN;
+    const double got = r.ok ? case_run_slot(&r, 0, FZ_Q_SUPPORT)[k] : NAN;
     /* Zero entries against the matrix's size. */
     const double err =
         fabs(got - want[k]) / (want[k] != 0 ? fabs(want[k]) : EA / L);
@@ -113,17 +91,18 @@ static void leaf_exact(void) {
            "leaf at 0 deg: %s = %.12g (exact %.12g, error %.2e)", name[k], got,
            want[k], err);
   }
-  tap_rel(r.ok ? slot(&r, 0, FZ_Q_SUPPORT)[9] : NAN, 12 * EI / (L * L * L),
-          1e-9, "leaf at 0 deg: support_min is kyy, the transverse direction");
-  tap_ok(r.ok && slot(&r, 1, FZ_Q_SUPPORT)[0] < 0.3 * EA / L,
+  tap_rel(r.ok ? case_run_slot(&r, 0, FZ_Q_SUPPORT)[9] : NAN,
+          12 * EI / (L * L * L), 1e-9,
+          "leaf at 0 deg: support_min is kyy, the transverse direction");
+  tap_ok(r.ok && case_run_slot(&r, 1, FZ_Q_SUPPORT)[0] < 0.3 * EA / L,
          "leaf at 15 deg: its axial support has collapsed (kxx %.4g N/mm from "
          "%.4g)",
-         r.ok ? slot(&r, 1, FZ_Q_SUPPORT)[0] : NAN, EA / L);
+         r.ok ? case_run_slot(&r, 1, FZ_Q_SUPPORT)[0] : NAN, EA / L);
   tap_ok(r.ok && r.res.order == 1,
          "support_stiffness with torque alone needs first-order path "
          "derivatives only (order %d)",
          r.res.order);
-  run_free(&r);
+  case_run_free(&r);
 }
 
 /* dT/dtheta = ktt - k_tx K_xx^-1 k_xt at every 15 deg. */
@@ -133,21 +112,22 @@ static void consistency(void) {
     double worst = 0.0, top = 0.0;
     hinge_run(&r, (int)h, 90, 15, "stiffness, support_stiffness", "[]");
     for (size_t i = 0; r.ok && i < r.res.nsamples; ++i)
-      top = fmax(top, fabs(slot(&r, i, FZ_Q_STIFFNESS)[0]));
+      top = fmax(top, fabs(case_run_slot(&r, i, FZ_Q_STIFFNESS)[0]));
     for (size_t i = 0; r.ok && i < r.res.nsamples; ++i) {
-      const double *k = slot(&r, i, FZ_Q_SUPPORT);
+      const double *k = case_run_slot(&r, i, FZ_Q_SUPPORT);
       const double det = k[0] * k[4] - k[1] * k[3];
       /* K_xx^-1 k_xt */
       const double a = (k[4] * k[2] - k[1] * k[5]) / det,
                    b = (-k[3] * k[2] + k[0] * k[5]) / det;
       const double red = k[8] - (k[6] * a + k[7] * b);
-      worst = fmax(worst, fabs(red - slot(&r, i, FZ_Q_STIFFNESS)[0]) / top);
+      worst = fmax(worst,
+                   fabs(red - case_run_slot(&r, i, FZ_Q_STIFFNESS)[0]) / top);
     }
     tap_ok(r.ok && r.res.nsamples == 7 && worst <= 1e-8,
            "%s: ktt - k_tx K_xx^-1 k_xt = dT/dtheta at 0, 15, ..., 90 deg, "
            "worst %.2e (1e-8) of the largest",
            hinges[h].plugin, worst);
-    run_free(&r);
+    case_run_free(&r);
   }
 }
 
@@ -162,10 +142,10 @@ static void differences(void) {
               "torque, reference_point, support_stiffness", "[]");
     if (!base.ok || base.res.nsamples != 2) {
       tap_ok(0, "%s: base run", hinges[h].plugin);
-      run_free(&base);
+      case_run_free(&base);
       continue;
     }
-    K = slot(&base, 1, FZ_Q_SUPPORT);
+    K = case_run_slot(&base, 1, FZ_Q_SUPPORT);
     /* A force that moves the point by ~1e-4 mm along the softer axis. */
     dF = 1e-4 * fmin(fabs(K[0]), fabs(K[4]));
     {
@@ -184,18 +164,19 @@ static void differences(void) {
         hinge_run(&m, (int)h, 45, 45, "torque, reference_point", lm);
         if (!p.ok || !m.ok) {
           ok = 0;
-          run_free(&p);
-          run_free(&m);
+          case_run_free(&p);
+          case_run_free(&m);
           continue;
         }
         for (int c = 0; c < 2; ++c) {
-          dz[c] = (slot(&p, 1, FZ_Q_REFERENCE_POINT)[c] -
-                   slot(&m, 1, FZ_Q_REFERENCE_POINT)[c]) /
+          dz[c] = (case_run_slot(&p, 1, FZ_Q_REFERENCE_POINT)[c] -
+                   case_run_slot(&m, 1, FZ_Q_REFERENCE_POINT)[c]) /
                   (2.0 * dF);
           want[c] = C[c][j];
           scale = fmax(scale, fabs(C[c][j]));
         }
-        dT = (slot(&p, 1, FZ_Q_TORQUE)[0] - slot(&m, 1, FZ_Q_TORQUE)[0]) /
+        dT = (case_run_slot(&p, 1, FZ_Q_TORQUE)[0] -
+              case_run_slot(&m, 1, FZ_Q_TORQUE)[0]) /
              (2.0 * dF);
         /* The moment the drive adds to hold the rotation. */
         wantT = K[6] * want[0] + K[7] * want[1];
@@ -203,8 +184,8 @@ static void differences(void) {
         for (int c = 0; c < 2; ++c)
           worst_z = fmax(worst_z, fabs(dz[c] - want[c]));
         worst_t = fmax(worst_t, fabs(dT - wantT));
-        run_free(&p);
-        run_free(&m);
+        case_run_free(&p);
+        case_run_free(&m);
       }
     }
     tap_ok(ok && worst_z <= 1e-6 * scale,
@@ -215,7 +196,7 @@ static void differences(void) {
            "%s at 45 deg: and change the drive's torque by k_tx K_xx^-1 dF "
            "(worst %.2e of %.3g mm)",
            hinges[h].plugin, worst_t / fmax(tscale, 1e-300), tscale);
-    run_free(&base);
+    case_run_free(&base);
   }
 }
 
@@ -230,7 +211,7 @@ static void follower(void) {
   hinge_run(&r, 0, 30, 15, "torque, support_stiffness",
             "[{force: [-3, 2], frame: body}]");
   if (r.ok) {
-    const double *k = slot(&r, 2, FZ_Q_SUPPORT);
+    const double *k = case_run_slot(&r, 2, FZ_Q_SUPPORT);
     asym = fabs(k[2] - k[6]) / fmax(fabs(k[2]), fabs(k[6]));
   }
   tap_ok(r.ok && asym > 1e-3,
@@ -244,7 +225,7 @@ static void follower(void) {
   tap_ok(buf && strstr(buf, "\"support_stiffness\": {\"symmetric\": false"),
          "CASE.json reports the support stiffness as not symmetric");
   free(buf);
-  run_free(&r);
+  case_run_free(&r);
 }
 
 /* share/scenarios/loaded-cross.yaml runs clean and says what its comments
@@ -291,10 +272,7 @@ static void loaded_example(void) {
 }
 
 int main(void) {
-  fz_error err = {0};
-  reg = fz_registry_new(&err);
-  if (!reg || fz_registry_scan(reg, &err) < 0) {
-    tap_ok(0, "registry: %s", err.msg);
+  if (!(reg = case_run_registry())) {
     tap_plan(tap_count_);
     return tap_done();
   }
