@@ -31,6 +31,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/registry.c \
 	engine/run.c engine/run_internal.h \
 	engine/accuracy.c \
+	engine/study.c \
 	engine/quantity.c \
 	engine/util/cputime.c engine/util/cputime.h \
 	engine/util/error_util.c engine/util/error_util.h \
@@ -82,14 +83,19 @@ flexzooinclude_HEADERS = \
 	engine/flexzoo/solver.h \
 	engine/flexzoo/invariants.h \
 	engine/flexzoo/run.h \
+	engine/flexzoo/study.h \
 	engine/flexzoo/plot.h \
 	engine/flexzoo/outdir.h
 
 pkgconfig_DATA = flexzoo.pc
 
 bin_PROGRAMS = flexzoo
-flexzoo_SOURCES = engine/cli/cli.c
-flexzoo_LDADD = libflexzoo_core.la $(FZ_CLI_LIBS) $(LIBM)
+flexzoo_SOURCES = engine/cli/cli.c \
+	engine/cli/sweep_run.c engine/cli/sweep_run.h \
+	engine/cli/sweep_merge.c \
+	engine/cli/sweep_mpi.c engine/cli/sweep_mpi.h
+flexzoo_CFLAGS = $(AM_CFLAGS) -pthread $(MPI_CFLAGS)
+flexzoo_LDADD = libflexzoo_core.la $(FZ_CLI_LIBS) $(MPI_LIBS) -lpthread $(LIBM)
 
 dist_man_MANS = flexzoo.1
 

@@ -52,6 +52,50 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
   return 0;
 }
 
+/* The hinge parameters a sweep varies must be the plugin's, and every value
+ * the sweep gives them within its range (a range's ends bound its values). */
+static int sweep_params(const fz_case *c, const fz_hinge_type *t,
+                        const char *file, fz_error *err) {
+  for (int k = 0; c->sweep && k < c->sweep->naxes; ++k) {
+    const fz_sweep_axis *ax = &c->sweep->axis[k];
+    const char *name = ax->path + 13;
+    size_t i;
+    if (strncmp(ax->path, "hinge.params.", 13) != 0)
+      continue;
+    for (i = 0; i < t->nparams; ++i)
+      if (strcmp(name, t->params[i].name) == 0)
+        break;
+    if (i == t->nparams) {
+      char list[512] = "";
+      for (size_t j = 0; j < t->nparams; ++j) {
+        strncat(list, j ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, t->params[j].name, sizeof list - strlen(list) - 1);
+      }
+      return fz_error_set(err, -1,
+                          "%s:%u:%u: hinge '%s' has no parameter '%s' to vary "
+                          "(its parameters: %s)",
+                          file, ax->mark.line, ax->mark.col, t->name, name,
+                          t->nparams ? list : "none");
+    }
+    for (size_t j = 0; j < (ax->kind == FZ_AXIS_VALUES ? ax->count : 2); ++j) {
+      const double x = ax->kind == FZ_AXIS_VALUES ? strtod(ax->values[j], NULL)
+                       : j == 0                   ? ax->from
+                                                  : ax->to;
+      if (!(x >= t->params[i].min && x <= t->params[i].max)) {
+        char v[32], lo[32], hi[32];
+        return fz_error_set(err, -1,
+                            "%s:%u:%u: the sweep takes %s to %s %s, outside "
+                            "the valid range [%s, %s] of hinge '%s'",
+                            file, ax->mark.line, ax->mark.col, name,
+                            fz_exact(x, v), t->params[i].unit,
+                            fz_exact(t->params[i].min, lo),
+                            fz_exact(t->params[i].max, hi), t->name);
+      }
+    }
+  }
+  return 0;
+}
+
 typedef struct collect {
   fz_run_result *res;
   const fz_case *c;
@@ -389,6 +433,7 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
     return NULL;
   }
   if (fz_case_params(c, pe->type, file, res->params, err) < 0 ||
+      (c->variant < 0 && sweep_params(c, pe->type, file, err) < 0) ||
       fz_case_check_solver(c, file, err) < 0)
     return NULL;
 

@@ -14,6 +14,9 @@
 #include <flexzoo/flexzoo.h>
 #include <flexzoo/outdir.h>
 
+#include "sweep_mpi.h"
+#include "sweep_run.h"
+
 enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2 };
 
 static const char usage_text[] =
@@ -27,7 +30,10 @@ static const char usage_text[] =
     "choices\n"
     "  check SCENE.yaml     validate a scenario without solving it\n"
     "  run SCENE.yaml       solve every case; writes DIR/CASE.csv and "
-    "DIR/CASE.json\n"
+    "DIR/CASE.json,\n"
+    "                       and DIR/CASE/summary.csv for a case with a sweep\n"
+    "  merge DIR            join the shards' DIR/CASE/summary.K-of-N.csv into\n"
+    "                       DIR/CASE/summary.csv\n"
     "\n"
     "options:\n"
     "  -o, --output DIR     output directory for run (default: out); never\n"
@@ -37,6 +43,12 @@ static const char usage_text[] =
     "  --plugin-dir DIR     search DIR for plugins first (repeatable)\n"
     "  --allow-insecure-plugins  load plugins from files or directories\n"
     "                       anyone may write (refused by default)\n"
+    "  -j, --jobs N         solve a study's variants in N threads (default:\n"
+    "                       the online CPUs; under mpirun, per rank)\n"
+    "  --shard K/N          solve only variants K, K+N, K+2N, ... (0 <= K < N),\n"
+    "                       into DIR/CASE/summary.K-of-N.csv (job arrays)\n"
+    "  --resume             keep the complete rows of an interrupted study's\n"
+    "                       summary and solve the rest\n"
     "  -q, --quiet          no progress messages\n"
     "  -h, --help           this text\n"
     "  -V, --version        version\n"
@@ -61,6 +73,7 @@ typedef struct options {
   const char *outdir;
   const char *dirs[32];
   int ndirs, quiet, clean, insecure;
+  int jobs, shard_k, shard_n, resume;
   const char *command;
   const char *args[8];
   int nargs;
@@ -75,6 +88,7 @@ static int usage_error(const char *msg, const char *arg) {
 static int parse_args(int argc, char **argv, options *o) {
   memset(o, 0, sizeof *o);
   o->outdir = "out";
+  o->shard_n = 1;
   for (int i = 1; i < argc; ++i) {
     const char *a = argv[i];
     if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
@@ -90,6 +104,39 @@ static int parse_args(int argc, char **argv, options *o) {
       o->quiet = 1;
     } else if (strcmp(a, "--clean") == 0) {
       o->clean = 1;
+    } else if (strcmp(a, "--resume") == 0) {
+      o->resume = 1;
+    } else if (strcmp(a, "-j") == 0 || strcmp(a, "--jobs") == 0 ||
+               strncmp(a, "--jobs=", 7) == 0 ||
+               (strncmp(a, "-j", 2) == 0 && a[2] >= '0' && a[2] <= '9')) {
+      const char *v = a[1] == 'j' ? (a[2] ? a + 2 : NULL)
+                      : a[6] == '=' ? a + 7
+                                    : NULL;
+      char *end;
+      long n;
+      if (!v && i + 1 >= argc)
+        return usage_error("option needs an argument", a);
+      if (!v)
+        v = argv[++i];
+      n = strtol(v, &end, 10);
+      if (end == v || *end || n < 1 || n > 1024)
+        return usage_error("-j takes a number of threads from 1 to 1024", v);
+      o->jobs = (int)n;
+    } else if (strcmp(a, "--shard") == 0 || strncmp(a, "--shard=", 8) == 0) {
+      const char *v = a[7] == '=' ? a + 8 : NULL;
+      int k, n, len = 0;
+      if (!v && i + 1 >= argc)
+        return usage_error("option needs an argument", a);
+      if (!v)
+        v = argv[++i];
+      if (sscanf(v, "%d/%d%n", &k, &n, &len) != 2 || v[len] || n < 1 ||
+          n > 100000 || k < 0 || k >= n)
+        return usage_error("--shard takes K/N with 0 <= K < N <= 100000 "
+                           "(e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT "
+                           "with --array=0-(N-1))",
+                           v);
+      o->shard_k = k;
+      o->shard_n = n;
     } else if (strcmp(a, "--allow-insecure-plugins") == 0) {
       o->insecure = 1;
     } else if (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0 ||
@@ -400,6 +447,30 @@ static void on_signal(int sig) {
   raise(sig);
 }
 
+/* While a study runs, the first interrupt only asks it to stop: the
+ * variants being solved finish, the summary is written with the rest
+ * pending (--resume completes it), then the process dies of the signal.
+ * A second one stops at once. */
+static volatile sig_atomic_t sweep_stop;
+
+static void on_signal_sweep(int sig) {
+  if (sweep_stop) {
+    on_signal(sig);
+    return;
+  }
+  sweep_stop = sig;
+}
+
+static void catch_sweep_signals(int on) {
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on ? on_signal_sweep : on_signal;
+  sigemptyset(&sa.sa_mask);
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; ++i)
+    sigaction(sigs[i], &sa, NULL);
+}
+
 /* Hold the interrupts (they are delivered when released) while a case's
  * files are renamed into place and the manifest records them: a file is
  * never in place without the manifest listing it. */
@@ -592,6 +663,11 @@ static void model_geometry(const fz_model *m, fz_plot_geometry *g) {
   free(q);
 }
 
+static int online_cpus(void) {
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n >= 1 ? (int)(n < 1024 ? n : 1024) : 1;
+}
+
 static int cmd_run(const options *o) {
   fz_registry *r;
   fz_scenario *s = NULL;
@@ -601,8 +677,13 @@ static int cmd_run(const options *o) {
   fz_process_times proc;
   fz_manifest_info info;
   fz_error derr = {0};
-  char sha[65];
+  char sha[65], tag[48];
   int rc, progress = !o->quiet && isatty(STDERR_FILENO), any_plots = 0;
+  int nswept = 0;
+  sweep_opts so;
+  sweep_totals st;
+  memset(&so, 0, sizeof so);
+  memset(&st, 0, sizeof st);
   if (o->nargs != 1)
     return usage_error("run needs one scenario file", NULL);
   if (!(r = open_registry(o, 0)))
@@ -612,9 +693,53 @@ static int cmd_run(const options *o) {
     fz_registry_free(r);
     return rc;
   }
+  for (int i = 0; i < s->ncases; ++i)
+    nswept += s->cases[i].sweep != NULL;
+  so.threads = o->jobs > 0 ? o->jobs : online_cpus();
+  so.shard_k = o->shard_k;
+  so.shard_n = o->shard_n;
+  so.resume = o->resume;
+  so.progress = progress;
+  so.stop = &sweep_stop;
+  if (sweep_mpi_ranks() > 1) {
+    for (int i = 0; i < s->ncases; ++i)
+      if (s->cases[i].sweep && s->cases[i].output.variants) {
+        if (sweep_mpi_rank() == 0)
+          fprintf(stderr,
+                  "flexzoo: case '%s': output.variants is written by one "
+                  "process: use threads (-j) or shards (--shard), not MPI "
+                  "ranks\n",
+                  s->cases[i].name);
+        built_free(&b);
+        fz_scenario_free(s);
+        fz_registry_free(r);
+        return EXIT_FAIL;
+      }
+    if (sweep_mpi_rank() > 0) {
+      /* Another rank: solve what rank 0 hands out, write nothing. */
+      sweep_totals t;
+      built_free(&b);
+      so.progress = 0;
+      rc = nswept && sweep_run(s, r, NULL, &so, &t) < 0 ? EXIT_FAIL : EXIT_OK;
+      fz_scenario_free(s);
+      fz_registry_free(r);
+      return rc;
+    }
+  }
+  if (o->shard_n > 1 && !nswept) {
+    fprintf(stderr, "flexzoo: --shard: %s has no case with a sweep\n",
+            o->args[0]);
+    built_free(&b);
+    fz_scenario_free(s);
+    fz_registry_free(r);
+    return EXIT_USAGE;
+  }
   /* The output directory before anything is solved: a link, a file in
    * its place or another run holding it stop the run here. */
-  if (!(d = fz_outdir_open(o->outdir, &derr))) {
+  if (o->shard_n > 1)
+    snprintf(tag, sizeof tag, "%d-of-%d", o->shard_k, o->shard_n);
+  if (!(d = fz_outdir_open_shard(o->outdir, o->shard_n > 1 ? tag : NULL,
+                                 &derr))) {
     fprintf(stderr, "flexzoo: %s\n", derr.msg);
     built_free(&b);
     fz_scenario_free(s);
@@ -642,6 +767,20 @@ static int cmd_run(const options *o) {
   info.scenario = o->args[0];
   info.scenario_sha256 =
       fz_sha256_file(o->args[0], sha, &derr) == 0 ? sha : NULL;
+  so.sha256 = info.scenario_sha256;
+  if (o->resume) {
+    /* Only a summary of this very scenario is resumed. */
+    const char *prev = fz_outdir_previous_sha256(d);
+    if (prev && (!info.scenario_sha256 || strcmp(prev, sha) != 0)) {
+      fprintf(stderr,
+              "flexzoo: cannot resume: the last run into %s (%s) was of "
+              "another scenario, or %s has changed since (SHA-256 %.12s..., "
+              "now %.12s...); run without --resume\n",
+              o->outdir, fz_outdir_manifest_name(d), o->args[0], prev,
+              info.scenario_sha256 ? sha : "unknown");
+      rc = EXIT_FAIL;
+    }
+  }
   if (write_manifest(d, &info, 0) < 0)
     rc = EXIT_FAIL;
   /* The fixed costs: everything before the first solve. */
@@ -652,6 +791,13 @@ static int cmd_run(const options *o) {
     const fz_case *c = &s->cases[i];
     fz_run_result *res = &b.res[i];
     fz_error err = {0};
+    /* A study's variants run after the single cases, all in one queue; a
+     * shard other than the first solves only variants. */
+    if (c->sweep || o->shard_k > 0) {
+      fz_model_free(b.models[i]);
+      b.models[i] = NULL;
+      continue;
+    }
     if (progress)
       fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
     case_out co;
@@ -751,7 +897,51 @@ static int cmd_run(const options *o) {
     fz_run_result_clear(res);
   }
   built_free(&b);
-  if (rc == EXIT_OK && any_plots) {
+  if (rc == EXIT_OK && nswept) {
+    catch_sweep_signals(1);
+    if (sweep_run(s, r, d, &so, &st) < 0)
+      rc = EXIT_FAIL;
+    catch_sweep_signals(0);
+    if (sweep_stop) {
+      /* Interrupted: the summaries hold what is done, the rest pending. */
+      write_manifest(d, &info, 0);
+      fprintf(stderr,
+              "flexzoo: interrupted: %zu variant%s pending; run again with "
+              "--resume to complete the study\n",
+              st.pending, st.pending == 1 ? "" : "s");
+      fz_outdir_close(d);
+      signal((int)sweep_stop, SIG_DFL);
+      raise((int)sweep_stop);
+    }
+    if (rc == EXIT_OK && st.failed) {
+      fprintf(stderr,
+              "flexzoo: %zu of %zu variant%s failed (status failed in the "
+              "summary, with the reason)\n",
+              st.failed, st.variants, st.variants == 1 ? "" : "s");
+      rc = EXIT_FAIL;
+    }
+    /* A whole study's figure (a shard's is drawn by merge). */
+    for (int i = 0; o->shard_n == 1 && i < s->ncases; ++i) {
+      const fz_case *c = &s->cases[i];
+      const char *env = getenv("FLEXZOO_GNUPLOT");
+      const char *gnuplot = env && *env ? env : FZ_GNUPLOT;
+      char summary[FZ_NAME_MAX + 32], stem[FZ_NAME_MAX + 8];
+      fz_error err = {0};
+      int w;
+      if (!c->sweep || !c->output.plots)
+        continue;
+      sweep_summary_name(c, &so, summary, sizeof summary);
+      w = fz_plot_sweep_script(d, c->name, summary, &err);
+      snprintf(stem, sizeof stem, "%s-sweep", c->name);
+      if (w < 0 || (w > 0 && gnuplot[0] &&
+                    fz_plot_render_script(d, gnuplot, stem, &signal_child,
+                                          &err) < 0)) {
+        fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
+        rc = EXIT_FAIL;
+      }
+    }
+  }
+  if (rc != EXIT_FAIL && any_plots) {
     /* Scripts first (they need only the CSVs), then the pictures. */
     fz_error err = {0};
     /* FLEXZOO_GNUPLOT overrides the gnuplot found at configure time (one
@@ -827,9 +1017,12 @@ int main(int argc, char **argv) {
   options o;
   int rc;
   program_start = clock_s(CLOCK_MONOTONIC);
+  sweep_mpi_init(&argc, &argv);
   rc = parse_args(argc, argv, &o);
-  if (rc != 0)
+  if (rc != 0) {
+    sweep_mpi_finalize();
     return rc < 0 ? finish_stdout(EXIT_OK) : rc;
+  }
   if (strcmp(o.command, "list") == 0)
     rc = o.nargs ? usage_error("list takes no argument", NULL) : cmd_list(&o);
   else if (strcmp(o.command, "describe") == 0)
@@ -838,7 +1031,11 @@ int main(int argc, char **argv) {
     rc = cmd_check(&o);
   else if (strcmp(o.command, "run") == 0)
     rc = cmd_run(&o);
+  else if (strcmp(o.command, "merge") == 0)
+    rc = o.nargs != 1 ? usage_error("merge needs one output directory", NULL)
+                      : sweep_merge(o.args[0], o.quiet);
   else
-    return usage_error("unknown command", o.command);
+    rc = usage_error("unknown command", o.command);
+  sweep_mpi_finalize();
   return finish_stdout(rc);
 }

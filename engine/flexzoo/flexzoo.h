@@ -37,6 +37,7 @@
 #include <flexzoo/scenario.h>
 #include <flexzoo/settings.h>
 #include <flexzoo/solver.h>
+#include <flexzoo/study.h>
 
 #ifdef __cplusplus
 extern "C" {

@@ -49,6 +49,26 @@ typedef struct fz_outfile fz_outfile;
  * The previous run's manifest, if any, is read for the stale files.
  */
 fz_outdir *fz_outdir_open(const char *path, fz_error *err);
+/**
+ * The same for one shard of a study (`--shard K/N`, @p tag "K-of-N"): its
+ * own lock (.flexzoo-TAG.lock) and manifest (flexzoo-run.TAG.json), so that
+ * the shards of a job array write into one directory side by side. @p tag
+ * NULL is fz_outdir_open().
+ */
+fz_outdir *fz_outdir_open_shard(const char *path, const char *tag,
+                                fz_error *err);
+/** The manifest's name in this directory (a shard's has its tag). */
+const char *fz_outdir_manifest_name(const fz_outdir *d);
+/** The scenario digest the previous run's manifest recorded (NULL: none),
+ * for --resume: only a summary of the same scenario is resumed. */
+const char *fz_outdir_previous_sha256(const fz_outdir *d);
+/**
+ * Open @p name ("NAME/summary.csv") for reading, never through a link.
+ * NULL with *@p missing set when there is no such file, or with @p err.
+ */
+FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
+                     fz_error *err);
+
 /** Release the lock and free (NULL is fine); files are left as they are. */
 void fz_outdir_close(fz_outdir *d);
 /** The path as given. */

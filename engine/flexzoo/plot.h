@@ -94,6 +94,23 @@ int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
 int fz_plot_render(fz_outdir *d, const char *gnuplot,
                    volatile sig_atomic_t *child, fz_error *err);
 
+/** Render one script `DIR/plots/STEM.gp` as fz_plot_render() does. */
+int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
+                          volatile sig_atomic_t *child, fz_error *err);
+
+/**
+ * The figure of a parameter study (DESIGN.md 6.4): from the summary
+ * @p summary (its path in @p d, "NAME/summary.csv"), one panel per summary
+ * metric against the first varied parameter, one curve per value of the
+ * second (the other parameters at their first value); written as
+ * `DIR/plots/NAME-sweep.gp` with the data inside, so that it is drawn the
+ * same from a merged summary. Metrics constant over the study are named in
+ * the title instead of drawn. Returns 1 (written), 0 (nothing to draw: no
+ * numeric first parameter, or fewer than two ok variants) or < 0.
+ */
+int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
+                         fz_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -191,6 +191,31 @@ int fz_shape_begin(FILE *f);
 int fz_shape_row_write(FILE *f, const fz_run_result *res,
                        const fz_shape_row *row);
 
+/** Most columns a summary reports statistics of. */
+#define FZ_SUMMARY_MAX (FZ_SAMPLE_MAX + 3)
+
+/** One variant's rows, summed up column by column (DESIGN.md 6.4). */
+typedef struct fz_summary_stats {
+  size_t rows;
+  double first[FZ_SUMMARY_MAX], last[FZ_SUMMARY_MAX];
+  double min[FZ_SUMMARY_MAX], max[FZ_SUMMARY_MAX]; /**< finite values only */
+} fz_summary_stats;
+
+void fz_summary_stats_init(fz_summary_stats *st);
+/** Take one output row of swept case @p c into @p st. */
+void fz_summary_stats_add(fz_summary_stats *st, const fz_case *c,
+                          const fz_sample *row);
+/** summary.csv's header line for swept case @p c (malloc'd, ends in a
+ * newline; NULL when out of memory): variant, status, the varied paths,
+ * Q@start, Q@end, Q@min, Q@max for every column (the path's coordinate
+ * aside), allowable_rotation_deg (with a yield strength), control_points,
+ * error_estimate, message. */
+char *fz_summary_header(const fz_case *c);
+/** Variant @p v's row: @p res and @p st NULL for a failed variant (its
+ * @p message says why); an ok one's message holds its warnings. */
+char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
+                     const fz_summary_stats *st, const char *message);
+
 #ifdef __cplusplus
 }
 #endif

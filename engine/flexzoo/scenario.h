@@ -48,6 +48,8 @@ typedef struct fz_output {
   int shape_points;  /**< points per beam in CASE-shape.csv, >= 2 (41) */
   double shape_every_deg; /**< deg between its shapes, a multiple of
                                every (15) */
+  int variants; /**< 0/1: a swept case writes each variant's rows to
+                     NAME/00042.csv too (default 0: summary.csv only) */
 } fz_output;
 
 /** A hinge parameter set in the scenario (validated against the plugin later).
@@ -57,6 +59,50 @@ typedef struct fz_param_value {
   double value;
   fz_mark mark; /**< where the key stands, for "unknown parameter" errors */
 } fz_param_value;
+
+/** Parameter studies (DESIGN.md 6.4): how the variants are formed. */
+enum fz_sweep_mode {
+  FZ_SWEEP_GRID = 0,  /**< every combination, the first axis slowest */
+  FZ_SWEEP_ZIP = 1,   /**< the axes in lockstep (lists of one length) */
+  FZ_SWEEP_RANDOM = 2 /**< uniform samples in the ranges (seeded) */
+};
+/** How one varied key takes its values. */
+enum fz_axis_kind {
+  FZ_AXIS_LINEAR = 0, /**< from, to, steps: equally spaced */
+  FZ_AXIS_LOG = 1,    /**< from, to, steps: geometric (same sign, not 0) */
+  FZ_AXIS_VALUES = 2  /**< values: [a, b, ...] as written */
+};
+/** Most keys one sweep varies. */
+#define FZ_SWEEP_MAX_AXES 8
+/** Most variants of one sweep. */
+#define FZ_SWEEP_MAX_VARIANTS 1000000000UL
+/** Most values of one axis (steps or a values list). */
+#define FZ_SWEEP_MAX_STEPS 1000000
+
+/** One varied key. */
+typedef struct fz_sweep_axis {
+  char path[96]; /**< the dotted path as written: "hinge.params.tmin" */
+  fz_mark mark;  /**< where it stands under vary: */
+  int kind;      /**< enum fz_axis_kind */
+  double from, to; /**< linear and log ranges (random: its bounds) */
+  size_t count;    /**< values of the axis (steps, or the list's length;
+                        random ranges: 0) */
+  char **values;   /**< FZ_AXIS_VALUES: each value's text as written */
+  unsigned char *plain; /**< ... and whether it was a plain scalar */
+  int integer;     /**< the key takes integers (range values are rounded) */
+  int numeric;     /**< every value is a number (it can be plotted) */
+} fz_sweep_axis;
+
+/** A case's sweep: its axes and how they combine. */
+typedef struct fz_sweep {
+  int mode;                 /**< enum fz_sweep_mode */
+  size_t samples;           /**< random: the variants */
+  unsigned long long seed;  /**< random: the generator's seed (default 1) */
+  int naxes;
+  fz_sweep_axis axis[FZ_SWEEP_MAX_AXES];
+  size_t nvariants;         /**< variants in all */
+  fz_mark mark;             /**< the sweep mapping */
+} fz_sweep;
 
 /** One fully merged and validated case. */
 typedef struct fz_case {
@@ -79,6 +125,10 @@ typedef struct fz_case {
   fz_load loads[FZ_MAX_LOADS]; /**< constant loads on body 2 (DESIGN.md 6.1) */
   int nloads;
   fz_mark loads_mark; /**< the loads list (line 0: none given) */
+  const fz_sweep *sweep; /**< its parameter study (NULL: a single case);
+                              owned by the scenario */
+  long variant;          /**< the variant this case is (-1: the case as
+                              written) */
 } fz_case;
 
 /** A parsed scenario file. */
@@ -86,6 +136,7 @@ typedef struct fz_scenario {
   char *file; /**< path as given */
   fz_case *cases;
   int ncases;
+  void *priv; /**< what the variants are made from (the parser's) */
 } fz_scenario;
 
 /** The built-in defaults (the paper's settings) every case starts from. */
@@ -100,6 +151,23 @@ fz_scenario *fz_scenario_load(const char *path, fz_error *err);
 /** Same, from a memory buffer; @p name is used in messages. */
 fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
                                fz_error *err);
+
+/**
+ * Variant @p v (0 .. sweep->nvariants - 1) of swept case @p ci: the case as
+ * if the varied keys had been written into it with the variant's values,
+ * merged and validated like any case (a bad combination is an error at the
+ * sweep's FILE:LINE:COL). Safe to call from several threads at once.
+ */
+int fz_scenario_variant(const fz_scenario *s, int ci, size_t v, fz_case *out,
+                        fz_error *err);
+
+/**
+ * The value axis @p k of sweep @p sw takes in variant @p v: its text as
+ * substituted (what summary.csv shows) into @p text, and its number into
+ * @p num (NaN for a word such as "graded"). Returns the text's length.
+ */
+size_t fz_sweep_value(const fz_sweep *sw, size_t v, int k, char text[48],
+                      double *num);
 
 /** Free a scenario (NULL is fine). */
 void fz_scenario_free(fz_scenario *s);

@@ -72,6 +72,8 @@ struct fz_outdir {
   size_t nstale;
   time_t started;
   unsigned long seq;
+  char manifest[96], lock[96]; /* their names (a shard's carry its tag) */
+  char prev_sha[65];           /* the previous manifest's scenario digest */
 };
 
 struct fz_outfile {
@@ -256,7 +258,7 @@ static void read_previous(fz_outdir *d) {
   size_t len = 0, cap = 0;
   int in_stale = 0;
   const int fd =
-      openat(d->fd, FZ_MANIFEST_NAME, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+      openat(d->fd, d->manifest, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0)
     return;
   for (;;) {
@@ -283,6 +285,13 @@ static void read_previous(fz_outdir *d) {
        line = strtok_r(NULL, "\n", &save)) {
     const char *p = NULL, *q;
     char name[NAME_LEN];
+    if (strstr(line, "\"scenario\": {\"path\": ") &&
+        (p = strstr(line, "\"sha256\": \"")) && strlen(p + 11) >= 65 &&
+        p[11 + 64] == '"') {
+      memcpy(d->prev_sha, p + 11, 64);
+      d->prev_sha[64] = '\0';
+      continue;
+    }
     if (strstr(line, "\"stale\": [")) {
       in_stale = !strchr(line, ']');
       continue;
@@ -301,7 +310,7 @@ static void read_previous(fz_outdir *d) {
       continue;
     memcpy(name, p, (size_t)(q - p));
     name[q - p] = '\0';
-    if (!safe_name(name) || strcmp(name, FZ_MANIFEST_NAME) == 0)
+    if (!safe_name(name) || strcmp(name, d->manifest) == 0)
       continue;
     {
       char **n = realloc(d->prev, (d->nprev + 1) * sizeof *n);
@@ -319,6 +328,11 @@ static void read_previous(fz_outdir *d) {
 /* ---------------------------------------------------------- directory --- */
 
 fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
+  return fz_outdir_open_shard(path, NULL, err);
+}
+
+fz_outdir *fz_outdir_open_shard(const char *path, const char *tag,
+                                fz_error *err) {
   fz_outdir *d;
   struct flock fl;
   if (!path || !*path) {
@@ -338,6 +352,13 @@ fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
     return NULL;
   }
   d->fd = d->lockfd = -1;
+  if (tag && *tag) {
+    snprintf(d->manifest, sizeof d->manifest, "flexzoo-run.%.32s.json", tag);
+    snprintf(d->lock, sizeof d->lock, ".flexzoo-%.32s.lock", tag);
+  } else {
+    snprintf(d->manifest, sizeof d->manifest, "%s", FZ_MANIFEST_NAME);
+    snprintf(d->lock, sizeof d->lock, "%s", FZ_LOCK_NAME);
+  }
   for (int i = 0; i < MAX_TEMPS; ++i)
     d->temps[i].dirfd = -1;
   if (make_parents(path) != 0) {
@@ -359,11 +380,11 @@ fz_outdir *fz_outdir_open(const char *path, fz_error *err) {
     fz_outdir_close(d);
     return NULL;
   }
-  d->lockfd = openat(d->fd, FZ_LOCK_NAME,
+  d->lockfd = openat(d->fd, d->lock,
                      O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (d->lockfd < 0) {
     fz_error_set(err, -1, "cannot lock output directory %s (%s): %s", path,
-                 FZ_LOCK_NAME, describe_open_error(d->fd, FZ_LOCK_NAME, errno));
+                 d->lock, describe_open_error(d->fd, d->lock, errno));
     fz_outdir_close(d);
     return NULL;
   }
@@ -731,7 +752,7 @@ static void utc(FILE *f, time_t t) {
 
 int fz_outdir_manifest(fz_outdir *d, const fz_manifest_info *info, int complete,
                        fz_error *err) {
-  fz_outfile *o = create(d, FZ_MANIFEST_NAME, 1, err);
+  fz_outfile *o = create(d, d->manifest, 1, err);
   FILE *f;
   size_t nstale;
   if (!o)
@@ -776,4 +797,61 @@ int fz_outdir_manifest(fz_outdir *d, const fz_manifest_info *info, int complete,
   }
   fprintf(f, "],\n  \"complete\": %s\n}\n", complete ? "true" : "false");
   return fz_outfile_commit(o, err);
+}
+
+const char *fz_outdir_previous_sha256(const fz_outdir *d) {
+  return d && d->prev_sha[0] ? d->prev_sha : NULL;
+}
+
+const char *fz_outdir_manifest_name(const fz_outdir *d) {
+  return d ? d->manifest : FZ_MANIFEST_NAME;
+}
+
+FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
+                     fz_error *err) {
+  const char *slash = strchr(name, '/');
+  int dirfd = d->fd, fd;
+  FILE *f;
+  *missing = 0;
+  if (!safe_name(name)) {
+    fz_error_set(err, -1, "%s/%s: not a file name of an output directory",
+                 d->path, name);
+    return NULL;
+  }
+  if (slash) {
+    char sub[NAME_LEN];
+    memcpy(sub, name, (size_t)(slash - name));
+    sub[slash - name] = '\0';
+    dirfd = openat(d->fd, sub, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (dirfd < 0) {
+      if (errno == ENOENT) {
+        *missing = 1;
+        return NULL;
+      }
+      fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
+                   describe_open_error(d->fd, sub, errno));
+      return NULL;
+    }
+  }
+  fd = openat(dirfd, slash ? slash + 1 : name,
+              O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == ENOENT)
+      *missing = 1;
+    else
+      fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
+                   describe_open_error(dirfd, slash ? slash + 1 : name, e));
+    if (slash)
+      close(dirfd);
+    return NULL;
+  }
+  if (slash)
+    close(dirfd);
+  if (!(f = fdopen(fd, "r"))) {
+    fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
+                 strerror(errno));
+    close(fd);
+  }
+  return f;
 }

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -438,4 +439,191 @@ int fz_shape_row_write(FILE *f, const fz_run_result *res,
   return fwrite(line, 1, (size_t)(p - line), f) == (size_t)(p - line)
              ? 0
              : FZ_WRITE_IO;
+}
+
+/* ------------------------------------------------------- summary.csv --- */
+
+/* The columns a summary reports: the case's columns without the path's
+ * coordinate (theta_deg on a rotation drive, load_factor on a load path)
+ * and without time_s. */
+static void summary_columns(const fz_case *c, columns *cols) {
+  fz_run_result none;
+  columns all;
+  memset(&none, 0, sizeof none);
+  columns_of(c, &none, &all);
+  cols->n = 0;
+  for (size_t k = 0; k < all.n; ++k) {
+    if (all.slot[k] == -3 || all.slot[k] == -2 ||
+        (all.slot[k] == -1 && c->drive.kind != FZ_DRIVE_LOAD))
+      continue;
+    cols->name[cols->n] = all.name[k];
+    cols->slot[cols->n] = all.slot[k];
+    cols->label[cols->n++] = all.label[k];
+  }
+}
+
+void fz_summary_stats_init(fz_summary_stats *st) {
+  memset(st, 0, sizeof *st);
+}
+
+void fz_summary_stats_add(fz_summary_stats *st, const fz_case *c,
+                          const fz_sample *row) {
+  columns cols;
+  summary_columns(c, &cols);
+  for (size_t k = 0; k < cols.n && k < FZ_SUMMARY_MAX; ++k) {
+    const double x = value(row, cols.slot[k]);
+    if (st->rows == 0) {
+      st->first[k] = x;
+      st->min[k] = INFINITY;
+      st->max[k] = -INFINITY;
+    }
+    st->last[k] = x;
+    if (x < st->min[k]) /* (NaN, not computed at a row, is left out) */
+      st->min[k] = x;
+    if (x > st->max[k])
+      st->max[k] = x;
+  }
+  ++st->rows;
+}
+
+/* A growing line. */
+typedef struct line {
+  char *s;
+  size_t n, cap;
+  int oom;
+} line;
+
+static void put(line *l, const char *s, size_t n) {
+  if (l->oom)
+    return;
+  if (l->n + n + 1 > l->cap) {
+    size_t cap = l->cap ? 2 * l->cap : 512;
+    char *p;
+    while (cap < l->n + n + 1)
+      cap *= 2;
+    if (!(p = realloc(l->s, cap))) {
+      l->oom = 1;
+      return;
+    }
+    l->s = p;
+    l->cap = cap;
+  }
+  memcpy(l->s + l->n, s, n);
+  l->n += n;
+  l->s[l->n] = '\0';
+}
+
+static void puts_(line *l, const char *s) { put(l, s, strlen(s)); }
+
+static void put_num(line *l, double x) {
+  char b[32];
+  if (isfinite(x))
+    put(l, b, fz_format_g15(x, b));
+}
+
+/* A CSV field: quoted when it holds a comma, a quote or a line break. */
+static void put_field(line *l, const char *s) {
+  if (!strpbrk(s, ",\"\r\n")) {
+    puts_(l, s);
+    return;
+  }
+  put(l, "\"", 1);
+  for (; *s; ++s) {
+    put(l, s, 1);
+    if (*s == '"')
+      put(l, "\"", 1); /* doubled, as RFC 4180 has it */
+  }
+  put(l, "\"", 1);
+}
+
+static int summary_has_allowable(const fz_case *c) {
+  if (c->material.yield_strength > 0.0)
+    return 1;
+  for (int k = 0; c->sweep && k < c->sweep->naxes; ++k)
+    if (strcmp(c->sweep->axis[k].path, "material.yield_strength") == 0)
+      return 1;
+  return 0;
+}
+
+char *fz_summary_header(const fz_case *c) {
+  static const char *const suffix[] = {"@start", "@end", "@min", "@max"};
+  columns cols;
+  line l = {0};
+  summary_columns(c, &cols);
+  puts_(&l, "variant,status");
+  for (int k = 0; c->sweep && k < c->sweep->naxes; ++k) {
+    put(&l, ",", 1);
+    put_field(&l, c->sweep->axis[k].path);
+  }
+  for (size_t k = 0; k < cols.n; ++k)
+    for (int j = 0; j < 4; ++j) {
+      put(&l, ",", 1);
+      puts_(&l, cols.name[k]);
+      puts_(&l, suffix[j]);
+    }
+  if (summary_has_allowable(c))
+    puts_(&l, c->drive.kind == FZ_DRIVE_LOAD ? ",allowable_load_factor"
+                                             : ",allowable_rotation_deg");
+  puts_(&l, ",control_points,error_estimate,message\n");
+  if (l.oom) {
+    free(l.s);
+    return NULL;
+  }
+  return l.s;
+}
+
+char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
+                     const fz_summary_stats *st, const char *message) {
+  columns cols;
+  line l = {0};
+  char b[48];
+  summary_columns(c, &cols);
+  snprintf(b, sizeof b, "%zu,%s", v, res ? "ok" : "failed");
+  puts_(&l, b);
+  for (int k = 0; c->sweep && k < c->sweep->naxes; ++k) {
+    put(&l, ",", 1);
+    fz_sweep_value(c->sweep, v, k, b, NULL);
+    put_field(&l, b);
+  }
+  for (size_t k = 0; k < cols.n; ++k) {
+    const int have = res && st && st->rows > 0 && k < FZ_SUMMARY_MAX;
+    const double x[4] = {have ? st->first[k] : NAN, have ? st->last[k] : NAN,
+                         have ? st->min[k] : NAN, have ? st->max[k] : NAN};
+    for (int j = 0; j < 4; ++j) {
+      put(&l, ",", 1);
+      if (cols.label[k]) { /* a beam's label: at the ends only */
+        const char *lab = j < 2 && res ? label_of(res, x[j]) : NULL;
+        if (lab)
+          puts_(&l, lab);
+      } else {
+        put_num(&l, x[j]);
+      }
+    }
+  }
+  if (summary_has_allowable(c)) {
+    put(&l, ",", 1);
+    if (res)
+      put_num(&l, res->load_path ? res->allowable_load_factor
+                                 : res->allowable_deg);
+  }
+  put(&l, ",", 1);
+  if (res) {
+    snprintf(b, sizeof b, "%d",
+             res->accuracy.done && res->accuracy.target > 0.0
+                 ? res->accuracy.control_points
+                 : c->disc.control_points);
+    puts_(&l, b);
+  }
+  put(&l, ",", 1);
+  if (res && res->accuracy.done)
+    put_num(&l, fmax(res->accuracy.torque_rel, res->accuracy.position_rel));
+  put(&l, ",", 1);
+  if (message)
+    put_field(&l, message);
+  put(&l, "\n", 1);
+  if (l.oom) {
+    free(l.s);
+    return NULL;
+  }
+  return l.s;
 }

@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +25,8 @@
 #include <flexzoo/outdir.h>
 #include <flexzoo/plot.h>
 #include <flexzoo/run.h>
+
+#include "numfmt.h"
 #ifdef __linux__
 #include <sys/prctl.h>
 #endif
@@ -778,7 +781,7 @@ int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
   /* The scripts read the CSVs: a case without CSV output cannot be drawn. */
   for (int i = 0; i < s->ncases; ++i) {
     const fz_case *c = &s->cases[i];
-    if (c->output.plots && (c->output.formats & FZ_FMT_CSV)) {
+    if (c->output.plots && (c->output.formats & FZ_FMT_CSV) && !c->sweep) {
       p[n].c = c;
       p[n].lt = (int)n + 1;
       p[n].g = geo && geo[i].known ? &geo[i] : &paper;
@@ -986,9 +989,36 @@ static int run_gnuplot(const char *dir, int dirfd, const char *gnuplot,
                       dir, script, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+/* Draw one script's SVG and PNG in the scratch directory and move them
+ * into place. */
+static int render_one(fz_outdir *d, const char *dir, int pfd,
+                      const char *gnuplot, const char *name,
+                      volatile sig_atomic_t *child, fz_error *err) {
+  char script[256], file[256], rel[96], pic[128];
+  snprintf(script, sizeof script, "%s.gp", name);
+  /* The pictures are drawn in a private directory (nobody else can put
+   * a link where gnuplot writes) and moved into place when complete. */
+  if (fz_outdir_scratch(d, FZ_PLOT_SUBDIR, rel, sizeof rel, err) < 0)
+    return -1;
+  for (int e = 0; e < 2; ++e) {
+    snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
+    if (fz_outdir_scratch_expect(d, FZ_PLOT_SUBDIR, pic, err) < 0)
+      return -1;
+  }
+  if (run_gnuplot(dir, pfd, gnuplot, script, rel, child, err) < 0)
+    return -1;
+  for (int e = 0; e < 2; ++e) {
+    snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
+    figure_file(file, sizeof file, name, e ? "png" : "svg");
+    if (fz_outdir_adopt(d, pic, file, -1, err) < 0)
+      return -1;
+  }
+  return 0;
+}
+
 int fz_plot_render(fz_outdir *d, const char *gnuplot,
                    volatile sig_atomic_t *child, fz_error *err) {
-  char dir[FZ_OUTPATH_MAX + 64], script[256], file[256], rel[96], pic[128];
+  char dir[FZ_OUTPATH_MAX + 64], script[256];
   int ran = 0, pfd;
   struct stat st;
   if (!d)
@@ -1007,24 +1037,283 @@ int fz_plot_render(fz_outdir *d, const char *gnuplot,
       return fz_error_set(err, -1, "cannot read %s/%s: %s", dir, script,
                           strerror(errno));
     }
-    /* The pictures are drawn in a private directory (nobody else can put
-     * a link where gnuplot writes) and moved into place when complete. */
-    if (fz_outdir_scratch(d, FZ_PLOT_SUBDIR, rel, sizeof rel, err) < 0)
+    if (render_one(d, dir, pfd, gnuplot, name, child, err) < 0)
       return -1;
-    for (int e = 0; e < 2; ++e) {
-      snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
-      if (fz_outdir_scratch_expect(d, FZ_PLOT_SUBDIR, pic, err) < 0)
-        return -1;
-    }
-    if (run_gnuplot(dir, pfd, gnuplot, script, rel, child, err) < 0)
-      return -1;
-    for (int e = 0; e < 2; ++e) {
-      snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
-      figure_file(file, sizeof file, name, e ? "png" : "svg");
-      if (fz_outdir_adopt(d, pic, file, -1, err) < 0)
-        return -1;
-    }
     ++ran;
   }
   return ran;
+}
+
+int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
+                          volatile sig_atomic_t *child, fz_error *err) {
+  char dir[FZ_OUTPATH_MAX + 64];
+  int pfd;
+  if (!d || !gnuplot || !*gnuplot)
+    return fz_error_set(err, -1, "plots: no gnuplot program given");
+  snprintf(dir, sizeof dir, "%s/" FZ_PLOT_SUBDIR, fz_outdir_path(d));
+  if ((pfd = fz_outdir_fd(d, FZ_PLOT_SUBDIR, err)) < 0)
+    return -1;
+  return render_one(d, dir, pfd, gnuplot, stem, child, err);
+}
+
+/* ------------------------------------------------------ a study's figure --- */
+
+/* Most rows a study's figure draws, and most curves (values of the second
+ * parameter) in one panel. */
+#define SWEEP_PLOT_ROWS 20000
+#define SWEEP_PLOT_CURVES 12
+#define SWEEP_MAX_FIELDS (4 * FZ_SUMMARY_MAX + 16)
+
+/* Split a CSV line in place (quotes respected and removed). */
+static size_t split_csv(char *s, char **f, size_t max) {
+  size_t n = 0;
+  while (n < max) {
+    char *w = s;
+    int quoted = 0;
+    f[n++] = s;
+    while (*s && (quoted || (*s != ',' && *s != '\n'))) {
+      if (*s == '"') {
+        if (quoted && s[1] == '"')
+          *w++ = *s++;
+        else
+          quoted = !quoted;
+        ++s;
+        continue;
+      }
+      *w++ = *s++;
+    }
+    if (*s != ',') {
+      *w = '\0';
+      break;
+    }
+    *w = '\0';
+    ++s;
+  }
+  return n;
+}
+
+static double field_number(const char *s) {
+  char *end;
+  double x;
+  if (!*s)
+    return NAN;
+  x = strtod(s, &end);
+  return *end ? NAN : x;
+}
+
+typedef struct sweep_point {
+  double x;
+  int group;
+  double *m;
+} sweep_point;
+
+static int cmp_point(const void *a, const void *b) {
+  const sweep_point *p = a, *q = b;
+  return p->group != q->group ? p->group - q->group
+         : p->x < q->x        ? -1
+         : p->x > q->x        ? 1
+                              : 0;
+}
+
+int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
+                         fz_error *err) {
+  char *line = NULL, *hdr = NULL, *f[SWEEP_MAX_FIELDS], *hf[SWEEP_MAX_FIELDS];
+  char groups[SWEEP_PLOT_CURVES][48], first[FZ_SWEEP_MAX_AXES][48];
+  char stem[FZ_NAME_MAX + 16], file[FZ_NAME_MAX + 32];
+  size_t cap = 0, nh, naxes = 0, nmetric = 0, npts = 0, ngroups = 0;
+  size_t metric[SWEEP_MAX_FIELDS];
+  int missing, rc = 0, more_groups = 0, constant[SWEEP_MAX_FIELDS];
+  sweep_point *pts = NULL;
+  fz_outfile *out;
+  FILE *in = fz_outdir_read(d, summary, &missing, err), *o;
+  if (!in)
+    return missing ? fz_error_set(err, -1, "%s: no summary", summary) : -1;
+  if (getline(&hdr, &cap, in) <= 0) {
+    fclose(in);
+    free(hdr);
+    return 0;
+  }
+  cap = 0;
+  nh = split_csv(hdr, hf, SWEEP_MAX_FIELDS);
+  for (size_t k = 2; k < nh && !strchr(hf[k], '@') &&
+                     strncmp(hf[k], "allowable_", 10) != 0 &&
+                     strcmp(hf[k], "control_points") != 0;
+       ++k)
+    ++naxes;
+  for (size_t k = 2 + naxes; k < nh; ++k)
+    if (strcmp(hf[k], "message") != 0) {
+      constant[nmetric] = 1;
+      metric[nmetric++] = k;
+    }
+  while (npts < SWEEP_PLOT_ROWS && getline(&line, &cap, in) > 0) {
+    const size_t n = split_csv(line, f, SWEEP_MAX_FIELDS);
+    sweep_point *p;
+    int g = 0, other = 1;
+    if (n != nh || strcmp(f[1], "ok") != 0 || naxes == 0 ||
+        !isfinite(field_number(f[2])))
+      continue;
+    /* The parameters past the second at their first value. */
+    for (size_t a = 2; a < naxes; ++a) {
+      if (npts == 0)
+        snprintf(first[a], sizeof first[a], "%s", f[2 + a]);
+      other &= strcmp(first[a], f[2 + a]) == 0;
+    }
+    if (!other)
+      continue;
+    if (naxes > 1) {
+      for (g = 0; g < (int)ngroups && strcmp(groups[g], f[3]) != 0; ++g)
+        ;
+      if (g == (int)ngroups) {
+        if (ngroups == SWEEP_PLOT_CURVES) {
+          more_groups = 1;
+          continue;
+        }
+        snprintf(groups[ngroups++], sizeof groups[0], "%s", f[3]);
+      }
+    }
+    if (!(npts % 256)) {
+      sweep_point *np = realloc(pts, (npts + 256) * sizeof *np);
+      if (!np) {
+        rc = fz_error_set(err, -1, "out of memory");
+        goto done;
+      }
+      pts = np;
+    }
+    p = &pts[npts];
+    p->x = field_number(f[2]);
+    p->group = g;
+    if (!(p->m = malloc((nmetric ? nmetric : 1) * sizeof *p->m))) {
+      rc = fz_error_set(err, -1, "out of memory");
+      goto done;
+    }
+    ++npts;
+    for (size_t j = 0; j < nmetric; ++j) {
+      p->m[j] = field_number(f[metric[j]]);
+      if (npts > 1 && !(p->m[j] == pts[0].m[j]) &&
+          !(isnan(p->m[j]) && isnan(pts[0].m[j])))
+        constant[j] = 0;
+    }
+  }
+  if (npts < 2) {
+    rc = 0;
+    goto done;
+  }
+  qsort(pts, npts, sizeof *pts, cmp_point);
+  {
+    size_t drawn = 0, cols, rows;
+    for (size_t j = 0; j < nmetric; ++j)
+      drawn += !constant[j];
+    if (!drawn)
+      goto done;
+    cols = drawn < 3 ? drawn : 3;
+    rows = (drawn + cols - 1) / cols;
+    snprintf(stem, sizeof stem, "%s-sweep", name);
+    snprintf(file, sizeof file, FZ_PLOT_SUBDIR "/%s.gp", stem);
+    if (!(out = fz_outfile_create(d, file, err))) {
+      rc = -1;
+      goto done;
+    }
+    o = fz_outfile_stream(out);
+    fprintf(o,
+            "# %s.gp: the parameter study '%s', each metric of its summary\n"
+            "# against %s",
+            stem, name, hf[2]);
+    if (naxes > 1)
+      fprintf(o, ", one curve per value of %s", hf[3]);
+    if (naxes > 2)
+      fputs(" (the other parameters at their first value)", o);
+    fprintf(o, ".\n# Data: ../%s (ok variants; the values are copied below).\n"
+               "# Written by flexzoo %s.\n\n",
+            summary, fz_version());
+    for (int g = 0; g < (int)(ngroups ? ngroups : 1); ++g) {
+      fprintf(o, "$g%d << EOD\n", g + 1);
+      for (size_t i = 0; i < npts; ++i) {
+        char b[32];
+        if (pts[i].group != g)
+          continue;
+        fz_format_g15(pts[i].x, b);
+        fputs(b, o);
+        for (size_t j = 0; j < nmetric; ++j) {
+          if (isfinite(pts[i].m[j]))
+            fz_format_g15(pts[i].m[j], b);
+          else
+            strcpy(b, "NaN");
+          fprintf(o, " %s", b);
+        }
+        fputc('\n', o);
+      }
+      fputs("EOD\n", o);
+    }
+    fprintf(o,
+            "\nset encoding utf8\n"
+            "set terminal svg size %zu,%zu dynamic enhanced font \"Sans,11\" "
+            "background rgb \"white\"\n"
+            "if (!exists(\"plotdir\")) plotdir = \"\"\n"
+            "set output plotdir.\"%s.svg\"\n"
+            "set grid\nset linetype cycle 12\n"
+            "set linetype 1 lc rgb \"#0072b2\" lw 2 pt 7\n"
+            "set linetype 2 lc rgb \"#d55e00\" lw 2 pt 5\n"
+            "set linetype 3 lc rgb \"#009e73\" lw 2 pt 9\n"
+            "set linetype 4 lc rgb \"#cc79a7\" lw 2 pt 11\n"
+            "set linetype 5 lc rgb \"#e69f00\" lw 2 pt 13\n"
+            "set linetype 6 lc rgb \"#56b4e9\" lw 2 pt 7\n"
+            "do for [pass = 1:2] {\n"
+            "if (pass == 2) {\n",
+            cols * 430, rows * 320 + 40, stem);
+    png_terminal(o, (int)(cols * 430), (int)(rows * 320 + 40), stem);
+    fputs("}\n", o);
+    fprintf(o, "set multiplot layout %zu,%zu title \"%s: study of %zu variants "
+               "drawn%s\" noenhanced\n",
+            rows, cols, name, npts,
+            more_groups ? " (the first 12 values of the second parameter)"
+                        : "");
+    {
+      int firstpanel = 1;
+      for (size_t j = 0; j < nmetric; ++j) {
+        if (constant[j])
+          continue;
+        fprintf(o, "set title \"%s\" noenhanced\nset xlabel \"%s\" "
+                   "noenhanced\n",
+                hf[metric[j]], hf[2]);
+        if (firstpanel && naxes > 1)
+          fputs("set key top left box opaque noenhanced font \",9\"\n", o);
+        else
+          fputs("unset key\n", o);
+        fputs("plot", o);
+        for (int g = 0; g < (int)(ngroups ? ngroups : 1); ++g)
+          fprintf(o,
+                  "%s $g%d using 1:%zu with linespoints lt %d title \"%s%s%s\"",
+                  g ? ", \\\n    " : " ", g + 1, j + 2, g + 1,
+                  naxes > 1 ? hf[3] : "", naxes > 1 ? " = " : "",
+                  naxes > 1 ? groups[g] : "");
+        fputc('\n', o);
+        firstpanel = 0;
+      }
+    }
+    fputs("unset multiplot\n}\nunset output\n", o);
+    fputs("# Constant over the study (not drawn):", o);
+    for (size_t j = 0; j < nmetric; ++j)
+      if (constant[j]) {
+        char b[32];
+        if (isfinite(pts[0].m[j]))
+          fz_format_g15(pts[0].m[j], b);
+        else
+          strcpy(b, "empty");
+        fprintf(o, " %s = %s;", hf[metric[j]], b);
+      }
+    fputc('\n', o);
+    if (fz_outfile_commit(out, err) < 0) {
+      rc = -1;
+      goto done;
+    }
+    rc = 1;
+  }
+done:
+  for (size_t i = 0; i < npts; ++i)
+    free(pts[i].m);
+  free(pts);
+  free(line);
+  free(hdr);
+  fclose(in);
+  return rc;
 }

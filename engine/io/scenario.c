@@ -16,11 +16,14 @@
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <yaml.h>
+
+#include "numfmt.h"
 
 /* Limits against hostile input. A real scenario has a depth of 5, a few
  * hundred nodes per case and scalars of a few dozen bytes. */
@@ -81,10 +84,13 @@ fail(ctx *c, fz_mark m, const char *fmt, ...) {
   if (m.col == 0)
     m.col = 1;
   /* libyaml puts the end of a stream that lacks a final newline on a line
-   * of its own, past the end of the file: point at the end instead. */
-  end = offset_mark(c, c->len);
-  if (m.line > end.line || (m.line == end.line && m.col > end.col))
-    m = end;
+   * of its own, past the end of the file: point at the end instead (a
+   * variant's context has no text: its marks are the file's). */
+  if (c->text) {
+    end = offset_mark(c, c->len);
+    if (m.line > end.line || (m.line == end.line && m.col > end.col))
+      m = end;
+  }
   fz_error_set(c->err, -1, "%s:%u:%u: %s", c->file, m.line, m.col, msg);
   return -1;
 }
@@ -675,10 +681,11 @@ static const keydef output_keys[] = {
      NULL},
     {"shape_every", K_REAL, OFF(output.shape_every_deg), R_POS, 0, 0, NULL,
      NULL},
+    {"variants", K_BOOL, OFF(output.variants), R_NONE, 0, 0, NULL, NULL},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
 static const char *const output_names[] = {
     "every",         "quantities",   "formats",     "plots",
-    "stop_at_yield", "shape_points", "shape_every", NULL};
+    "stop_at_yield", "shape_points", "shape_every", "variants", NULL};
 
 enum {
   S_MATERIAL,
@@ -712,9 +719,10 @@ static const char *const defaults_names[] = {
     "output",   "body2",   "loads",          NULL};
 static const char *const case_names[] = {
     "name",  "description", "hinge",  "material", "section", "discretization",
-    "drive", "solver",      "output", "body2",    "loads",   NULL};
-/* Index of "loads" in case_names. */
-enum { CASE_LOADS = 10 };
+    "drive", "solver",      "output", "body2",    "loads",   "sweep",
+    NULL};
+/* Index of "loads" and "sweep" in case_names. */
+enum { CASE_LOADS = 10, CASE_SWEEP = 11 };
 static const char *const load_names[] = {"force", "moment", "at", "frame",
                                          NULL};
 static const char *const frame_words[] = {"fixed", "body", NULL};
@@ -1195,6 +1203,8 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
                 type_name(v));
   *cs = *tmpl;
   cs->mark = v->mark;
+  cs->sweep = NULL;
+  cs->variant = -1;
   memset(marks, 0, sizeof marks);
   memset(&sn, 0, sizeof sn);
   for (size_t i = 0; i + 1 < v->nkid; i += 2) {
@@ -1217,6 +1227,8 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
     } else if (ki == CASE_LOADS) {
       if (load_loads(c, val, cs) < 0)
         return -1;
+    } else if (ki == CASE_SWEEP) {
+      continue; /* read by load_sweep, once the case itself is valid */
     } else {
       si = section_index(k);
       if (apply_section(c, si, val, cs, marks[si]) < 0)
@@ -1332,6 +1344,758 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
   return check_limits(c, cs, marks);
 }
 
+/* ----------------------------------------------------------- sweeps --- */
+
+/* A sweep (DESIGN.md 6.4) varies scalar keys of its case by dotted path.
+ * A variant is made the way a case is: the varied values are written
+ * into a copy of the case's tree (the key nodes marked at the sweep, so
+ * that a bad combination is reported there) and the copy is merged and
+ * validated by load_case, the same code as for the case as written. */
+
+/* The key a path names. */
+enum { T_SECTION, T_PARAM, T_LOAD };
+typedef struct target {
+  int what;
+  int si;               /* T_SECTION: the section, and its key */
+  const keydef *kd;
+  char name[FZ_NAME_MAX]; /* T_PARAM: the hinge parameter */
+  int load, lkey, comp; /* T_LOAD: 0-based index, load_names key, [k] or -1 */
+} target;
+
+/* What the parser keeps for the variants. */
+typedef struct scenario_priv {
+  node *root; /* the whole tree, when a case has a sweep */
+  fz_case tmpl;
+  fz_mark dmarks[8][8];
+  const node **case_node;
+  fz_sweep *sweeps;
+  target (*targets)[FZ_SWEEP_MAX_AXES];
+  int ncases;
+} scenario_priv;
+
+static const char *const sweep_names[] = {"mode", "samples", "seed", "vary",
+                                          NULL};
+static const char *const mode_words[] = {"grid", "zip", "random", NULL};
+static const char *const axis_names[] = {"from",  "to",     "steps",
+                                         "scale", "values", NULL};
+static const char *const scale_words[] = {"linear", "log", NULL};
+/* Longest value text a sweep substitutes. */
+#define VALUE_MAX 40
+
+/* Every "section.key" path, for suggestions (into the caller's arrays). */
+static const char *const *path_words(char (*buf)[48], const char **words) {
+  int n = 0;
+  for (int si = 0; si < NSECT; ++si)
+    for (int k = 0; sections[si].keys[k].name; ++k) {
+      snprintf(buf[n], sizeof buf[n], "%s.%s", sections[si].name,
+               sections[si].keys[k].name);
+      words[n] = buf[n];
+      ++n;
+    }
+  words[n++] = "hinge.params";
+  words[n] = NULL;
+  return words;
+}
+
+static const node *map_find(const node *map, const char *key) {
+  if (!map || map->type != N_MAP)
+    return NULL;
+  for (size_t i = 0; i + 1 < map->nkid; i += 2)
+    if (scalar_is(map->kid[i], key))
+      return map->kid[i + 1];
+  return NULL;
+}
+
+/* Resolve the path written as key @p k of vary: into @p t. */
+static int sweep_target(ctx *c, const node *k, const node *casenode,
+                        target *t) {
+  char qb[QBUF];
+  const char *p = k->s;
+  memset(t, 0, sizeof *t);
+  t->comp = -1;
+  if (get_string(c, k, "a sweep's path") < 0)
+    return -1;
+  if (strncmp(p, "hinge.params.", 13) == 0) {
+    const char *name = p + 13;
+    if (!*name || strchr(name, '.') || strlen(name) >= FZ_NAME_MAX ||
+        has_control(k))
+      return fail(c, k->mark,
+                  "'%s' is not a hinge parameter's path "
+                  "(hinge.params.NAME, NAME as in 'flexzoo describe')",
+                  Q(qb, k));
+    t->what = T_PARAM;
+    strcpy(t->name, name);
+    return 0;
+  }
+  if (strcmp(p, "hinge.plugin") == 0 || strcmp(p, "name") == 0 ||
+      strcmp(p, "description") == 0 || strncmp(p, "sweep", 5) == 0)
+    return fail(c, k->mark,
+                "'%s' cannot be varied (a sweep varies one hinge's keys; "
+                "other hinges are other cases)",
+                Q(qb, k));
+  if (strncmp(p, "loads[", 6) == 0) {
+    char *end;
+    const node *loads = map_find(casenode, "loads"), *item, *val;
+    const long n = strtol(p + 6, &end, 10);
+    const char *key;
+    int lk = -1;
+    if (end == p + 6 || strncmp(end, "].", 2) != 0 || n < 1)
+      return fail(c, k->mark,
+                  "'%s' is not a load's path (loads[N].moment, "
+                  "loads[N].force[0] or [1], loads[N].at[0] or [1], "
+                  "loads[N].frame; N from 1)",
+                  Q(qb, k));
+    key = end + 2;
+    for (int i = 0; load_names[i]; ++i) {
+      const size_t l = strlen(load_names[i]);
+      if (strncmp(key, load_names[i], l) == 0 &&
+          (key[l] == '\0' || key[l] == '['))
+        lk = i;
+    }
+    if (lk < 0)
+      return fail(c, k->mark,
+                  "'%s': a load has no key '%s' (force, moment, at, frame)",
+                  Q(qb, k), key);
+    if (!loads || loads->type != N_SEQ)
+      return fail(c, k->mark,
+                  "'%s': the case has no loads list of its own (give the "
+                  "loads in the case to vary them)",
+                  Q(qb, k));
+    if ((size_t)n > loads->nkid)
+      return fail(c, k->mark, "'%s': the case has %zu load%s", Q(qb, k),
+                  loads->nkid, loads->nkid == 1 ? "" : "s");
+    item = loads->kid[n - 1];
+    val = map_find(item, load_names[lk]);
+    if (!val)
+      return fail(c, k->mark,
+                  "'%s': loads[%ld] has no %s (a sweep varies what the case "
+                  "writes)",
+                  Q(qb, k), n, load_names[lk]);
+    {
+      const char *rest = key + strlen(load_names[lk]);
+      const int pair = lk == 0 || lk == 2;
+      if (pair && (strcmp(rest, "[0]") == 0 || strcmp(rest, "[1]") == 0))
+        t->comp = rest[1] - '0';
+      else if (pair || *rest)
+        return fail(c, k->mark,
+                    "'%s': %s %s", Q(qb, k), load_names[lk],
+                    pair ? "is a pair: vary [0] or [1]" : "takes no index");
+    }
+    t->what = T_LOAD;
+    t->load = (int)n - 1;
+    t->lkey = lk;
+    return 0;
+  }
+  for (int si = 0; si < NSECT; ++si) {
+    const size_t l = strlen(sections[si].name);
+    if (strncmp(p, sections[si].name, l) != 0 || p[l] != '.')
+      continue;
+    for (int ki = 0; sections[si].keys[ki].name; ++ki)
+      if (strcmp(p + l + 1, sections[si].keys[ki].name) == 0) {
+        const keydef *kd = &sections[si].keys[ki];
+        if (kd->kind == K_LIST)
+          return fail(c, k->mark,
+                      "'%s' is a list, not a scalar key (a sweep varies "
+                      "numbers and words)",
+                      Q(qb, k));
+        if (kd->off == offsetof(fz_case, drive.kind))
+          return fail(c, k->mark,
+                      "'%s' cannot be varied: it changes what the summary's "
+                      "columns are (make a case of each kind)",
+                      Q(qb, k));
+        t->what = T_SECTION;
+        t->si = si;
+        t->kd = kd;
+        return 0;
+      }
+  }
+  {
+    char buf[NSECT * NKEYMAX][48];
+    const char *words[NSECT * NKEYMAX + 2];
+    const char *hint = suggest(k, path_words(buf, words));
+    if (hint)
+      return fail(c, k->mark,
+                  "unknown key '%s' to vary (did you mean '%s'?)", Q(qb, k),
+                  hint);
+  }
+  return fail(c, k->mark,
+              "unknown key '%s' to vary (a dotted path such as material.E, "
+              "hinge.params.tmin, section.depth or loads[1].moment)",
+              Q(qb, k));
+}
+
+/* Check one value of an axis as its key would take it, on a scratch copy
+ * of the case. */
+static int check_value(ctx *c, const target *t, const fz_sweep_axis *ax,
+                       const char *text, int plain, fz_mark m,
+                       const fz_case *base) {
+  node tmp;
+  char what[128];
+  fz_case scratch;
+  double x;
+  memset(&tmp, 0, sizeof tmp);
+  tmp.type = N_SCALAR;
+  tmp.plain = plain;
+  tmp.mark = m;
+  tmp.s = (char *)text;
+  tmp.len = strlen(text);
+  snprintf(what, sizeof what, "%s (varied)", ax->path);
+  switch (t->what) {
+  case T_SECTION:
+    scratch = *base;
+    return apply_value(c, t->kd, &tmp, what, &scratch);
+  case T_LOAD:
+    if (t->lkey == 3) {
+      if (find_word(&tmp, frame_words) < 0)
+        return fail(c, m, "%s must be fixed or body (got '%s')", what, text);
+      return 0;
+    }
+    return get_number(c, &tmp, what, &x, 0);
+  default:
+    return get_number(c, &tmp, what, &x, 0);
+  }
+}
+
+static uint64_t mix64(uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/* A number as the sweep writes it: %.15g, or an integer for an integer
+ * key; the variant then uses exactly the number the summary shows. */
+static size_t number_text(double x, int integer, char *text) {
+  if (integer)
+    return (size_t)snprintf(text, 48, "%lld", (long long)llround(x));
+  return fz_format_g15(x, text);
+}
+
+/* The index of axis @p k's value in variant @p v (grid, zip, values), or
+ * the uniform sample in [0, 1) (random, through *u; index SIZE_MAX). */
+static size_t axis_index(const fz_sweep *sw, size_t v, int k, double *u) {
+  const fz_sweep_axis *ax = &sw->axis[k];
+  *u = 0.0;
+  if (sw->mode == FZ_SWEEP_ZIP)
+    return v;
+  if (sw->mode == FZ_SWEEP_GRID) {
+    size_t stride = 1;
+    for (int j = sw->naxes - 1; j > k; --j)
+      stride *= sw->axis[j].count;
+    return (v / stride) % ax->count;
+  }
+  /* Random: a counter-based generator, so that any variant is made alone
+   * (threads, shards, resume) and the same on every machine. */
+  *u = (double)(mix64(mix64(sw->seed) ^ mix64((uint64_t)v * FZ_SWEEP_MAX_AXES +
+                                              (uint64_t)k + 1)) >>
+                11) *
+       0x1p-53;
+  if (ax->kind == FZ_AXIS_VALUES) {
+    size_t i = (size_t)(*u * (double)ax->count);
+    return i < ax->count ? i : ax->count - 1;
+  }
+  return SIZE_MAX;
+}
+
+static size_t axis_value(const fz_sweep *sw, size_t v, int k, char text[48],
+                         double *num, int *plain) {
+  const fz_sweep_axis *ax = &sw->axis[k];
+  double u, x;
+  const size_t i = axis_index(sw, v, k, &u);
+  *plain = 1;
+  if (ax->kind == FZ_AXIS_VALUES) {
+    int r;
+    snprintf(text, 48, "%s", ax->values[i]);
+    *plain = ax->plain[i];
+    x = ax->numeric ? c_strtod(ax->values[i], &r) : NAN;
+    if (num)
+      *num = x;
+    return strlen(text);
+  }
+  if (i == SIZE_MAX) /* random in the range */
+    x = ax->kind == FZ_AXIS_LOG ? ax->from * exp(u * log(ax->to / ax->from))
+                                : ax->from + (ax->to - ax->from) * u;
+  else if (i + 1 == ax->count)
+    x = ax->to;
+  else if (ax->kind == FZ_AXIS_LOG)
+    x = ax->from * pow(ax->to / ax->from, (double)i / (double)(ax->count - 1));
+  else
+    x = ax->from + (ax->to - ax->from) * ((double)i / (double)(ax->count - 1));
+  {
+    const size_t n = number_text(x, ax->integer, text);
+    int r;
+    if (num)
+      *num = c_strtod(text, &r);
+    return n;
+  }
+}
+
+size_t fz_sweep_value(const fz_sweep *sw, size_t v, int k, char text[48],
+                      double *num) {
+  int plain;
+  if (!sw || k < 0 || k >= sw->naxes || v >= sw->nvariants) {
+    text[0] = '\0';
+    if (num)
+      *num = NAN;
+    return 0;
+  }
+  return axis_value(sw, v, k, text, num, &plain);
+}
+
+/* One axis: {from, to, steps, scale} or {values: [...]}. */
+static int load_axis(ctx *c, const node *k, const node *v, int mode,
+                     const fz_case *base, const target *t, fz_sweep_axis *ax) {
+  const node *from = NULL, *to = NULL, *steps = NULL, *scale = NULL,
+             *values = NULL;
+  char what[160], qb[QBUF];
+  seen sn;
+  memset(&sn, 0, sizeof sn);
+  snprintf(ax->path, sizeof ax->path, "%s", k->s);
+  ax->mark = k->mark;
+  ax->integer = t->what == T_SECTION && t->kd->kind == K_INT;
+  if (strlen(k->s) >= sizeof ax->path)
+    return fail(c, k->mark, "path '%s' is too long", Q(qb, k));
+  if (v->type != N_MAP)
+    return fail(c, v->mark,
+                "vary.%s must be a mapping such as {from: 1, to: 3, steps: "
+                "11} or {values: [1, 2, 5]}, not %s",
+                ax->path, type_name(v));
+  snprintf(what, sizeof what, "in vary.%s", ax->path);
+  for (size_t i = 0; i + 1 < v->nkid; i += 2) {
+    const int j = map_key(c, v->kid[i], axis_names, what, &sn);
+    if (j < 0)
+      return -1;
+    *(j == 0   ? &from
+      : j == 1 ? &to
+      : j == 2 ? &steps
+      : j == 3 ? &scale
+               : &values) = v->kid[i + 1];
+  }
+  if (values) {
+    if (from || to || steps || scale)
+      return fail(c, (from ? from : to ? to : steps ? steps : scale)->mark,
+                  "vary.%s: give values or a range (from, to, steps), not "
+                  "both",
+                  ax->path);
+    if (values->type != N_SEQ || values->nkid == 0)
+      return fail(c, values->mark,
+                  "vary.%s.values must be a non-empty sequence such as [1, "
+                  "2, 5]",
+                  ax->path);
+    if (values->nkid > FZ_SWEEP_MAX_STEPS)
+      return fail(c, values->mark, "vary.%s.values: more than %d values",
+                  ax->path, FZ_SWEEP_MAX_STEPS);
+    ax->kind = FZ_AXIS_VALUES;
+    ax->count = values->nkid;
+    ax->values = calloc(ax->count, sizeof *ax->values);
+    ax->plain = calloc(ax->count, 1);
+    if (!ax->values || !ax->plain)
+      return fail(c, values->mark, "out of memory");
+    ax->numeric = 1;
+    for (size_t i = 0; i < ax->count; ++i) {
+      const node *it = values->kid[i];
+      int is_int;
+      if (it->type != N_SCALAR || it->len == 0 || it->len > VALUE_MAX ||
+          memchr(it->s, '\0', it->len) || has_control(it))
+        return fail(c, it->mark,
+                    "vary.%s.values: each value must be a number or a word "
+                    "of at most %d characters",
+                    ax->path, VALUE_MAX);
+      if (!(ax->values[i] = strdup(it->s)))
+        return fail(c, it->mark, "out of memory");
+      ax->plain[i] = (unsigned char)it->plain;
+      if (check_value(c, t, ax, it->s, it->plain, it->mark, base) < 0)
+        return -1;
+      if (!it->plain || !number_syntax(it->s, &is_int))
+        ax->numeric = 0;
+      for (size_t j = 0; j < i; ++j)
+        if (strcmp(ax->values[j], ax->values[i]) == 0)
+          return fail(c, it->mark, "vary.%s.values: '%s' is listed twice",
+                      ax->path, Q(qb, it));
+    }
+    return 0;
+  }
+  if (!from || !to)
+    return fail(c, v->mark,
+                "vary.%s needs from and to (and steps), or values", ax->path);
+  snprintf(what, sizeof what, "vary.%s.from", ax->path);
+  if (get_number(c, from, what, &ax->from, 0) < 0)
+    return -1;
+  snprintf(what, sizeof what, "vary.%s.to", ax->path);
+  if (get_number(c, to, what, &ax->to, 0) < 0)
+    return -1;
+  ax->numeric = 1;
+  ax->kind = FZ_AXIS_LINEAR;
+  if (scale) {
+    const keydef sk = {"scale", K_ENUM, 0, R_NONE, 0, 0, "scale", scale_words};
+    int w;
+    if (scale->type != N_SCALAR)
+      return fail(c, scale->mark, "vary.%s.scale must be linear or log",
+                  ax->path);
+    if ((w = find_word(scale, scale_words)) < 0)
+      return unknown_word(c, scale, &sk);
+    ax->kind = w == 1 ? FZ_AXIS_LOG : FZ_AXIS_LINEAR;
+  }
+  if (ax->kind == FZ_AXIS_LOG && !(ax->from * ax->to > 0.0))
+    return fail(c, (scale ? scale : from)->mark,
+                "vary.%s: a log range must not reach or cross 0 (from %g to "
+                "%g)",
+                ax->path, ax->from, ax->to);
+  if (mode == FZ_SWEEP_RANDOM) {
+    if (steps)
+      return fail(c, steps->mark,
+                  "vary.%s.steps has no meaning in random mode (samples: "
+                  "gives the number of variants)",
+                  ax->path);
+  } else {
+    int n = 0;
+    if (!steps)
+      return fail(c, v->mark, "vary.%s needs steps (the values from..to)",
+                  ax->path);
+    snprintf(what, sizeof what, "vary.%s.steps", ax->path);
+    if (get_int(c, steps, what, &n) < 0)
+      return -1;
+    if (n < 2 || n > FZ_SWEEP_MAX_STEPS)
+      return fail(c, steps->mark,
+                  "%s must be between 2 and %d (got %d; one value needs no "
+                  "sweep)",
+                  what, FZ_SWEEP_MAX_STEPS, n);
+    ax->count = (size_t)n;
+  }
+  /* Each value the axis will take (random: its two bounds), checked as
+   * its key would check it; integer keys get integers. */
+  {
+    fz_sweep one;
+    size_t nv = ax->count ? ax->count : 2;
+    memset(&one, 0, sizeof one);
+    one.mode = FZ_SWEEP_ZIP;
+    one.naxes = 1;
+    one.axis[0] = *ax;
+    one.axis[0].count = nv;
+    one.nvariants = nv;
+    for (size_t i = 0; i < nv; ++i) {
+      char text[48];
+      double x;
+      int plain;
+      axis_value(&one, i, 0, text, &x, &plain);
+      if (ax->integer && mode != FZ_SWEEP_RANDOM) {
+        const double raw =
+            i + 1 == nv ? ax->to
+            : ax->kind == FZ_AXIS_LOG
+                ? ax->from * pow(ax->to / ax->from, (double)i / (double)(nv - 1))
+                : ax->from + (ax->to - ax->from) * ((double)i / (double)(nv - 1));
+        if (fabs(raw - nearbyint(raw)) > 1e-9 * fmax(1.0, fabs(raw)))
+          return fail(c, (steps ? steps : k)->mark,
+                      "vary.%s: %s takes integers, but from %g to %g in %zu "
+                      "steps gives %.6g",
+                      ax->path, ax->path, ax->from, ax->to, nv, raw);
+      }
+      if (check_value(c, t, ax, text, 1, k->mark, base) < 0)
+        return -1;
+    }
+  }
+  return 0;
+}
+
+/* A case's sweep: {mode, samples, seed, vary}. */
+static int load_sweep(ctx *c, const node *v, const node *casenode,
+                      const fz_case *base, fz_sweep *sw,
+                      target targets[FZ_SWEEP_MAX_AXES]) {
+  const node *mode = NULL, *samples = NULL, *seed = NULL, *vary = NULL;
+  seen sn;
+  memset(&sn, 0, sizeof sn);
+  sw->mark = v->mark;
+  sw->seed = 1;
+  if (v->type != N_MAP)
+    return fail(c, v->mark,
+                "sweep must be a mapping such as {vary: {hinge.params.tmin: "
+                "{from: 0.5, to: 3, steps: 11}}}, not %s",
+                type_name(v));
+  for (size_t i = 0; i + 1 < v->nkid; i += 2) {
+    const int j = map_key(c, v->kid[i], sweep_names, "in sweep", &sn);
+    if (j < 0)
+      return -1;
+    *(j == 0 ? &mode : j == 1 ? &samples : j == 2 ? &seed : &vary) =
+        v->kid[i + 1];
+  }
+  if (mode) {
+    const keydef mk = {"mode", K_ENUM, 0, R_NONE, 0, 0, "sweep mode",
+                       mode_words};
+    if (mode->type != N_SCALAR)
+      return fail(c, mode->mark, "sweep.mode must be grid, zip or random");
+    if ((sw->mode = find_word(mode, mode_words)) < 0)
+      return unknown_word(c, mode, &mk);
+  }
+  if (sw->mode != FZ_SWEEP_RANDOM && (samples || seed))
+    return fail(c, (samples ? samples : seed)->mark,
+                "sweep.%s is for mode: random only", samples ? "samples"
+                                                             : "seed");
+  if (sw->mode == FZ_SWEEP_RANDOM) {
+    double x;
+    if (!samples)
+      return fail(c, v->mark, "sweep in random mode needs samples (the "
+                              "number of variants)");
+    if (get_number(c, samples, "sweep.samples", &x, 1) < 0)
+      return -1;
+    if (!(x >= 1 && x <= (double)FZ_SWEEP_MAX_VARIANTS))
+      return fail(c, samples->mark,
+                  "sweep.samples must be between 1 and %lu (got %g)",
+                  FZ_SWEEP_MAX_VARIANTS, x);
+    sw->samples = (size_t)x;
+    if (seed) {
+      if (get_number(c, seed, "sweep.seed", &x, 1) < 0)
+        return -1;
+      if (!(x >= 0 && x <= 9007199254740992.0))
+        return fail(c, seed->mark, "sweep.seed must be between 0 and 2^53");
+      sw->seed = (unsigned long long)x;
+    }
+  }
+  if (!vary)
+    return fail(c, v->mark, "sweep is missing required key 'vary'");
+  if (vary->type != N_MAP || vary->nkid == 0)
+    return fail(c, vary->mark,
+                "sweep.vary must be a non-empty mapping of dotted paths, "
+                "such as {material.E: {values: [70000, 200000]}}");
+  if (vary->nkid / 2 > FZ_SWEEP_MAX_AXES)
+    return fail(c, vary->kid[2 * FZ_SWEEP_MAX_AXES]->mark,
+                "sweep.vary: at most %d keys", FZ_SWEEP_MAX_AXES);
+  for (size_t i = 0; i + 1 < vary->nkid; i += 2) {
+    const node *k = vary->kid[i];
+    fz_sweep_axis *ax = &sw->axis[sw->naxes];
+    if (sweep_target(c, k, casenode, &targets[sw->naxes]) < 0)
+      return -1;
+    for (int j = 0; j < sw->naxes; ++j)
+      if (strcmp(sw->axis[j].path, k->s) == 0)
+        return fail(c, k->mark, "duplicate key '%s' in sweep.vary (first at "
+                                "%u:%u)",
+                    sw->axis[j].path, sw->axis[j].mark.line,
+                    sw->axis[j].mark.col);
+    ++sw->naxes; /* (freed with the scenario from here on) */
+    if (load_axis(c, k, vary->kid[i + 1], sw->mode, base,
+                  &targets[sw->naxes - 1], ax) < 0)
+      return -1;
+  }
+  if (sw->mode == FZ_SWEEP_ZIP) {
+    for (int j = 1; j < sw->naxes; ++j)
+      if (sw->axis[j].count != sw->axis[0].count)
+        return fail(c, sw->axis[j].mark,
+                    "sweep in zip mode: vary.%s has %zu values but vary.%s "
+                    "has %zu (zip takes lists of one length in lockstep; "
+                    "grid combines them)",
+                    sw->axis[j].path, sw->axis[j].count, sw->axis[0].path,
+                    sw->axis[0].count);
+    sw->nvariants = sw->axis[0].count;
+  } else if (sw->mode == FZ_SWEEP_GRID) {
+    double n = 1.0;
+    for (int j = 0; j < sw->naxes; ++j)
+      n *= (double)sw->axis[j].count;
+    if (n > (double)FZ_SWEEP_MAX_VARIANTS)
+      return fail(c, vary->mark,
+                  "sweep: the grid has %.3g variants; at most %lu", n,
+                  FZ_SWEEP_MAX_VARIANTS);
+    sw->nvariants = (size_t)n;
+  } else {
+    sw->nvariants = sw->samples;
+  }
+  return 0;
+}
+
+/* A deep copy of a case's mapping, without its sweep (which may be long). */
+static node *tree_clone(const node *n, int top) {
+  node *k = calloc(1, sizeof *k);
+  if (!k)
+    return NULL;
+  k->type = n->type;
+  k->plain = n->plain;
+  k->mark = n->mark;
+  k->len = n->len;
+  if (n->s && !(k->s = malloc(n->len + 1))) {
+    free(k);
+    return NULL;
+  }
+  if (n->s)
+    memcpy(k->s, n->s, n->len + 1);
+  if (n->nkid) {
+    if (!(k->kid = calloc(n->nkid, sizeof *k->kid))) {
+      node_free(k);
+      return NULL;
+    }
+    k->cap = n->nkid;
+  }
+  for (size_t i = 0; i < n->nkid; ++i) {
+    if (top && n->type == N_MAP && i % 2 == 0 &&
+        scalar_is(n->kid[i], "sweep")) {
+      ++i;
+      continue;
+    }
+    if (!(k->kid[k->nkid] = tree_clone(n->kid[i], 0))) {
+      node_free(k);
+      return NULL;
+    }
+    ++k->nkid;
+  }
+  return k;
+}
+
+static node *scalar_new(const char *text, int plain, fz_mark m) {
+  node *n = calloc(1, sizeof *n);
+  if (!n || !(n->s = strdup(text))) {
+    free(n);
+    return NULL;
+  }
+  n->type = N_SCALAR;
+  n->plain = plain;
+  n->mark = m;
+  n->len = strlen(text);
+  return n;
+}
+
+static int kid_push(node *p, node *k) {
+  if (p->nkid == p->cap) {
+    const size_t cap = p->cap ? 2 * p->cap : 4;
+    node **kk = realloc(p->kid, cap * sizeof *kk);
+    if (!kk)
+      return -1;
+    p->kid = kk;
+    p->cap = cap;
+  }
+  p->kid[p->nkid++] = k;
+  return 0;
+}
+
+/* Set @p key of mapping @p map to @p val (taking it), the key marked at
+ * @p m; returns the value in place, NULL when out of memory. */
+static node *map_put(node *map, const char *key, node *val, fz_mark m) {
+  node *kn;
+  if (!val)
+    return NULL;
+  for (size_t i = 0; i + 1 < map->nkid; i += 2)
+    if (scalar_is(map->kid[i], key)) {
+      node_free(map->kid[i + 1]);
+      map->kid[i + 1] = val;
+      map->kid[i]->mark = m;
+      return val;
+    }
+  if (!(kn = scalar_new(key, 1, m)) || kid_push(map, kn) < 0) {
+    node_free(kn);
+    node_free(val);
+    return NULL;
+  }
+  if (kid_push(map, val) < 0) {
+    node_free(val);
+    return NULL;
+  }
+  return val;
+}
+
+/* A mapping under @p key of @p map, made when missing or null. */
+static node *map_child(node *map, const char *key, fz_mark m) {
+  node *v = (node *)map_find(map, key);
+  if (v && v->type == N_MAP)
+    return v;
+  if (v && !is_null(v))
+    return v; /* not a mapping: load_case says so */
+  if (!(v = calloc(1, sizeof *v)))
+    return NULL;
+  v->type = N_MAP;
+  v->mark = m;
+  return map_put(map, key, v, m);
+}
+
+/* Write one axis's value into the case's tree. */
+static int set_axis(node *casemap, const target *t, const fz_sweep_axis *ax,
+                    const char *text, int plain) {
+  node *sect, *val = scalar_new(text, plain, ax->mark);
+  if (!val)
+    return -1;
+  switch (t->what) {
+  case T_SECTION:
+    sect = map_child(casemap, sections[t->si].name, ax->mark);
+    if (!sect || sect->type != N_MAP) {
+      node_free(val);
+      return sect ? 0 : -1;
+    }
+    return map_put(sect, t->kd->name, val, ax->mark) ? 0 : -1;
+  case T_PARAM: {
+    node *hinge = (node *)map_find(casemap, "hinge"), *params;
+    if (!hinge || hinge->type != N_MAP ||
+        !(params = map_child(hinge, "params", ax->mark)) ||
+        params->type != N_MAP) {
+      node_free(val);
+      return hinge ? -1 : 0;
+    }
+    return map_put(params, t->name, val, ax->mark) ? 0 : -1;
+  }
+  default: {
+    node *loads = (node *)map_find(casemap, "loads"), *item, *pair;
+    item = loads->kid[t->load];
+    if (t->comp < 0)
+      return map_put(item, load_names[t->lkey], val, ax->mark) ? 0 : -1;
+    pair = (node *)map_find(item, load_names[t->lkey]);
+    node_free(pair->kid[t->comp]);
+    pair->kid[t->comp] = val;
+    return 0;
+  }
+  }
+}
+
+int fz_scenario_variant(const fz_scenario *s, int ci, size_t v, fz_case *out,
+                        fz_error *err) {
+  const scenario_priv *p = s ? s->priv : NULL;
+  const fz_sweep *sw;
+  node *tree;
+  ctx c;
+  int rc = 0;
+  if (!p || ci < 0 || ci >= s->ncases || !p->sweeps[ci].naxes ||
+      v >= p->sweeps[ci].nvariants) {
+    fz_error_set(err, -1, "%s: no such variant", s ? s->file : "(null)");
+    return -1;
+  }
+  sw = &p->sweeps[ci];
+  memset(&c, 0, sizeof c);
+  c.file = s->file;
+  c.err = err;
+  memcpy(c.dmarks, p->dmarks, sizeof c.dmarks);
+  if (!(tree = tree_clone(p->case_node[ci], 1))) {
+    fz_error_set(err, -1, "%s: out of memory", s->file);
+    return -1;
+  }
+  for (int k = 0; k < sw->naxes && rc == 0; ++k) {
+    char text[48];
+    int plain;
+    axis_value(sw, v, k, text, NULL, &plain);
+    rc = set_axis(tree, &p->targets[ci][k], &sw->axis[k], text, plain);
+  }
+  if (rc < 0)
+    fz_error_set(err, -1, "%s: out of memory", s->file);
+  else
+    rc = load_case(&c, tree, &p->tmpl, out);
+  node_free(tree);
+  if (rc == 0) {
+    out->sweep = sw;
+    out->variant = (long)v;
+  }
+  return rc;
+}
+
+static void priv_free(scenario_priv *p) {
+  if (!p)
+    return;
+  for (int i = 0; p->sweeps && i < p->ncases; ++i)
+    for (int k = 0; k < p->sweeps[i].naxes; ++k) {
+      fz_sweep_axis *ax = &p->sweeps[i].axis[k];
+      for (size_t j = 0; ax->values && j < ax->count; ++j)
+        free(ax->values[j]);
+      free(ax->values);
+      free(ax->plain);
+    }
+  free(p->sweeps);
+  free(p->targets);
+  free(p->case_node);
+  node_free(p->root);
+  free(p);
+}
+
 static int ascii_casecmp(const char *a, const char *b) {
   for (;; ++a, ++b) {
     int x = (unsigned char)*a, y = (unsigned char)*b;
@@ -1425,10 +2189,33 @@ static int load_scenario(ctx *c, const node *root, fz_scenario *s) {
   s->cases = calloc(cases->nkid, sizeof *s->cases);
   if (!s->cases)
     return fail(c, cases->mark, "out of memory");
+  {
+    scenario_priv *p = calloc(1, sizeof *p);
+    if (!p)
+      return fail(c, cases->mark, "out of memory");
+    s->priv = p;
+    p->tmpl = tmpl;
+    memcpy(p->dmarks, c->dmarks, sizeof p->dmarks);
+    p->ncases = (int)cases->nkid;
+    p->case_node = calloc(cases->nkid, sizeof *p->case_node);
+    p->sweeps = calloc(cases->nkid, sizeof *p->sweeps);
+    p->targets = calloc(cases->nkid, sizeof *p->targets);
+    if (!p->case_node || !p->sweeps || !p->targets)
+      return fail(c, cases->mark, "out of memory");
+  }
   for (size_t i = 0; i < cases->nkid; ++i) {
     fz_case *cs = &s->cases[i];
+    scenario_priv *p = s->priv;
+    const node *sweep;
     if (load_case(c, cases->kid[i], &tmpl, cs) < 0)
       return -1;
+    p->case_node[i] = cases->kid[i];
+    if ((sweep = map_find(cases->kid[i], "sweep"))) {
+      if (load_sweep(c, sweep, cases->kid[i], cs, &p->sweeps[i],
+                     p->targets[i]) < 0)
+        return -1;
+      cs->sweep = &p->sweeps[i];
+    }
     for (size_t j = 0; j < i; ++j) {
       const fz_case *o = &s->cases[j];
       if (strcmp(o->name, cs->name) == 0)
@@ -1480,6 +2267,7 @@ void fz_case_defaults(fz_case *c) {
   c->output.shape_points = 41;
   c->output.shape_every_deg = 15.0;
   c->material.safety_factor = 1.0;
+  c->variant = -1;
 }
 
 void fz_scenario_free(fz_scenario *s) {
@@ -1487,6 +2275,7 @@ void fz_scenario_free(fz_scenario *s) {
     return;
   free(s->file);
   free(s->cases);
+  priv_free(s->priv);
   free(s);
 }
 
@@ -1529,6 +2318,12 @@ fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
   strcpy(s->file, c.file);
   if (load_scenario(&c, root, s) < 0)
     goto fail;
+  /* The tree stays for the variants when a case has a sweep. */
+  for (int i = 0; i < s->ncases; ++i)
+    if (s->cases[i].sweep) {
+      ((scenario_priv *)s->priv)->root = root;
+      return s;
+    }
   node_free(root);
   return s;
 
