@@ -213,12 +213,22 @@ check_PROGRAMS += tests/exact/t-accuracy
 tests_exact_t_accuracy_SOURCES = tests/exact/t-accuracy.c tests/exact.c tests/exact.h
 tests_exact_t_accuracy_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-accuracy
+# A parameter study's summary against the exact pure-moment solution.
+check_PROGRAMS += tests/exact/t-sweep
+tests_exact_t_sweep_SOURCES = tests/exact/t-sweep.c tests/exact.c tests/exact.h
+tests_exact_t_sweep_CFLAGS = $(AM_CFLAGS) -pthread
+tests_exact_t_sweep_LDADD = $(TEST_LDADD) -lpthread
+TESTS += tests/exact/t-sweep
 
 # Scenario parser and validator (reads share/scenarios/*.yaml, distributed
 # as dist_scenario_DATA).
 check_PROGRAMS += tests/scenario/t-scenario
 tests_scenario_t_scenario_LDADD = libflexzoo.la $(YAML_LIBS)
 TESTS += tests/scenario/t-scenario
+# Parameter studies: the variants' values, order and errors.
+check_PROGRAMS += tests/scenario/t-sweep
+tests_scenario_t_sweep_LDADD = libflexzoo.la $(LIBM)
+TESTS += tests/scenario/t-sweep
 
 # Plugin loader: hostile modules (built by make check, never installed), the
 # loader tests, the conformance suite over every plugin found, the template.
@@ -270,6 +280,10 @@ dist_check_SCRIPTS += tests/cli/t-integrity.sh
 # The paper's figures: gnuplot scripts beside the data, and their pictures.
 TESTS += tests/cli/t-plots.sh
 dist_check_SCRIPTS += tests/cli/t-plots.sh
+# Parameter studies: threads, shards, resume, MPI, memory.
+check_PROGRAMS += tests/cli/maxrss
+TESTS += tests/cli/t-sweep.sh
+dist_check_SCRIPTS += tests/cli/t-sweep.sh
 
 # ------------------------------------------------------------ the paper ---
 # The README's main job: the paper's five hinges with the build-tree plugins.

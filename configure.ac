@@ -24,6 +24,7 @@ FZ_STATIC_CLI
 FZ_COMPILER_WARNINGS
 FZ_ENABLE_SANITIZERS
 FZ_CHECK_GNUPLOT
+FZ_CHECK_MPI
 
 AC_CONFIG_FILES([Makefile flexzoo.pc])
 AC_OUTPUT
@@ -34,4 +35,5 @@ flexzoo $PACKAGE_VERSION configured
   plots:     ${GNUPLOT:-none (plots will be skipped)}
   sanitizers: $fz_enable_sanitizers
   static GSL/libyaml/libltdl in the program: $fz_static_cli
+  MPI:       $fz_mpi
 "])

@@ -96,8 +96,14 @@ static int parse_args(int argc, char **argv, options *o) {
       return -1;
     }
     if (strcmp(a, "-V") == 0 || strcmp(a, "--version") == 0) {
-      printf("flexzoo %s (plugin ABI %d.%d)\n", fz_version(),
-             FZ_PLUGIN_ABI_MAJOR, FZ_PLUGIN_ABI_MINOR);
+      printf("flexzoo %s (plugin ABI %d.%d%s)\n", fz_version(),
+             FZ_PLUGIN_ABI_MAJOR, FZ_PLUGIN_ABI_MINOR,
+#ifdef FZ_HAVE_MPI
+             ", MPI"
+#else
+             ""
+#endif
+      );
       return -1;
     }
     if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
@@ -779,6 +785,18 @@ static int cmd_run(const options *o) {
               o->outdir, fz_outdir_manifest_name(d), o->args[0], prev,
               info.scenario_sha256 ? sha : "unknown");
       rc = EXIT_FAIL;
+    } else if (sweep_check_resume(s, d, &so) < 0) {
+      rc = EXIT_FAIL;
+    }
+    if (rc != EXIT_OK) {
+      /* Refused before anything was written. */
+      catch_signals(NULL);
+      fz_outdir_close(d);
+      built_free(&b);
+      free(geo);
+      fz_scenario_free(s);
+      fz_registry_free(r);
+      return rc;
     }
   }
   if (write_manifest(d, &info, 0) < 0)

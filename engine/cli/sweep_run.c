@@ -570,6 +570,44 @@ fail2:
   return -1;
 }
 
+int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
+                       const sweep_opts *o) {
+  pool p;
+  int rc = 0;
+  memset(&p, 0, sizeof p);
+  p.s = s;
+  p.d = d;
+  p.o = o;
+  for (int i = 0; i < s->ncases && rc == 0; ++i) {
+    const fz_case *c = &s->cases[i];
+    const size_t nv = c->sweep ? c->sweep->nvariants : 0;
+    char name[FZ_NAME_MAX + 32];
+    size_t resumed = 0, failed = 0;
+    sink k;
+    if (!c->sweep)
+      continue;
+    memset(&k, 0, sizeof k);
+    k.ci = i;
+    k.c = c;
+    k.count = nv > (size_t)o->shard_k
+                  ? (nv - (size_t)o->shard_k + (size_t)o->shard_n - 1) /
+                        (size_t)o->shard_n
+                  : 0;
+    if (!(k.header = fz_summary_header(c))) {
+      fprintf(stderr, "flexzoo: out of memory\n");
+      return -1;
+    }
+    sweep_summary_name(c, o, name, sizeof name);
+    rc = load_old(&p, &k, name, &resumed, &failed);
+    free(k.header);
+    free(k.old);
+    free(k.oldline);
+    if (k.oldf)
+      fclose(k.oldf);
+  }
+  return rc;
+}
+
 static void progress_line(size_t done, size_t total, size_t failed,
                           double t0, int final) {
   const double dt = now_s() - t0, rate = dt > 0 ? (double)done / dt : 0.0;

@@ -33,6 +33,11 @@ void sweep_summary_name(const fz_case *c, const sweep_opts *o, char *buf,
 int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
               const sweep_opts *o, sweep_totals *t);
 
+/* --resume, before anything is solved or written: every swept case's
+ * earlier summary in @p d must be this study's. 0, or -1 (printed). */
+int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
+                       const sweep_opts *o);
+
 /* `flexzoo merge DIR`: join every case's summary.K-of-N.csv into its
  * summary.csv; 0, or 1 with the reason printed. */
 int sweep_merge(const char *dir, int quiet);

@@ -1708,7 +1708,8 @@ static int load_axis(ctx *c, const node *k, const node *v, int mode,
         return -1;
       if (!it->plain || !number_syntax(it->s, &is_int))
         ax->numeric = 0;
-      for (size_t j = 0; j < i; ++j)
+      /* (zip lists may repeat a value; a grid's would solve it twice) */
+      for (size_t j = 0; mode == FZ_SWEEP_GRID && j < i; ++j)
         if (strcmp(ax->values[j], ax->values[i]) == 0)
           return fail(c, it->mark, "vary.%s.values: '%s' is listed twice",
                       ax->path, Q(qb, it));
