@@ -422,7 +422,7 @@ tests_bench_bench_accuracy_LDADD = $(TEST_LDADD)
 CLEANFILES += tests/bench/bench$(EXEEXT) tests/bench/bench-accuracy$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
 	tests/bench/process-time.sh tests/bench/size-scaling.sh \
-	tests/bench/quantity-cost.sh \
+	tests/bench/quantity-cost.sh tests/bench/study-rate.sh \
 	tests/bench/README.md tests/bench/RESULTS.md
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
@@ -456,6 +456,14 @@ bench-quantities: tests/bench/bench$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/quantity-cost.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench-quantities
+# Parameter studies: variants per hour with threads, MPI ranks and one
+# process per variant; about 2 minutes; also part of `make bench`.
+bench-study: flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \
+	  $(SHELL) $(srcdir)/tests/bench/study-rate.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-study
 # Accuracy by request: the estimate against the true error, and the cost of
 # accuracy: 1e-6 against the best fixed settings; a few minutes.
 bench-accuracy: tests/bench/bench-accuracy$(EXEEXT) $(plugin_LTLIBRARIES)

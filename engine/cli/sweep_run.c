@@ -280,7 +280,7 @@ static int remote_busy(const pool *p) {
 /* A rank other than 0: ask rank 0 for jobs, solve them in this rank's
  * threads, send the rows back, until rank 0 has no more. */
 static int remote_loop(pool *p) {
-  const int32_t want = 16 * p->o->threads;
+  const int32_t want = 64 * p->o->threads;
   int requested = 0;
   for (;;) {
     done_row *batch;
@@ -362,7 +362,7 @@ static int remote_loop(pool *p) {
       return 0;
     }
     if (quiet)
-      usleep(200);
+      usleep(1000);
   }
 }
 
@@ -739,7 +739,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
         continue;
       }
       clock_gettime(CLOCK_REALTIME, &ts);
-      ts.tv_nsec += (p.ranks_active > 0 ? 1 : 20) * 1000 * 1000;
+      ts.tv_nsec += (p.ranks_active > 0 ? 2 : 20) * 1000 * 1000;
       if (ts.tv_nsec >= 1000000000L) {
         ts.tv_nsec -= 1000000000L;
         ++ts.tv_sec;

@@ -101,5 +101,7 @@ if [ -n "$flexzoo" ] && [ -x "$flexzoo" ]; then
   BENCH=$bench FLEXZOO=$flexzoo sh "$here/process-time.sh" "$out" >/dev/null
   echo "cost against the size of the model (size-scaling.sh)..." >&2
   BENCH=$bench FLEXZOO=$flexzoo sh "$here/size-scaling.sh" "$out" >/dev/null
+  echo "parameter studies, variants per hour (study-rate.sh)..." >&2
+  FLEXZOO=$flexzoo sh "$here/study-rate.sh" "$out" >/dev/null
 fi
 cat "$out/bench.md"
