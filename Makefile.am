@@ -130,11 +130,13 @@ dist_scenario_DATA = \
 	share/scenarios/converged.yaml \
 	share/scenarios/converged-fixed.yaml \
 	share/scenarios/design-notch.yaml \
+	share/scenarios/design-sweep.yaml \
 	share/scenarios/loaded-cross.yaml
 dist_pkgdata_DATA = share/template/template.c
 # The README's pictures (converged.yaml's fig4-icr-distance.png and
 # design-notch.yaml's fig-shape.png).
-EXTRA_DIST += share/doc/fig-icr-distance.png share/doc/fig-shape.png
+EXTRA_DIST += share/doc/fig-icr-distance.png share/doc/fig-shape.png \
+	share/doc/fig-sweep.png
 
 # ------------------------------------------------------------------ tests ---
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

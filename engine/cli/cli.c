@@ -421,8 +421,18 @@ static int cmd_check(const options *o) {
     return EXIT_FAIL;
   rc = check_scenario(o->args[0], r, &s, NULL, &st);
   if (rc == EXIT_OK && !o->quiet) {
+    size_t variants = 0;
+    int swept = 0;
+    for (int i = 0; i < s->ncases; ++i)
+      if (s->cases[i].sweep) {
+        ++swept;
+        variants += s->cases[i].sweep->nvariants;
+      }
     printf("%s: ok, %d case%s", o->args[0], s->ncases,
            s->ncases == 1 ? "" : "s");
+    if (swept)
+      printf(" (%d with a sweep: %zu variant%s)", swept, variants,
+             variants == 1 ? "" : "s");
     if (st.reduced)
       printf(" (%d checked with %d control points per beam: a run builds "
              "them at full size, %.3g unknowns in all)",

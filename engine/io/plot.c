@@ -1123,6 +1123,7 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
   size_t cap = 0, nh, naxes = 0, nmetric = 0, npts = 0, ngroups = 0;
   size_t metric[SWEEP_MAX_FIELDS];
   int missing, rc = 0, more_groups = 0, constant[SWEEP_MAX_FIELDS];
+  int copy_of[SWEEP_MAX_FIELDS];
   sweep_point *pts = NULL;
   fz_outfile *out;
   FILE *in = fz_outdir_read(d, summary, &missing, err), *o;
@@ -1187,22 +1188,39 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
       goto done;
     }
     ++npts;
-    for (size_t j = 0; j < nmetric; ++j) {
+    for (size_t j = 0; j < nmetric; ++j)
       p->m[j] = field_number(f[metric[j]]);
-      if (npts > 1 && !(p->m[j] == pts[0].m[j]) &&
-          !(isnan(p->m[j]) && isnan(pts[0].m[j])))
-        constant[j] = 0;
-    }
   }
   if (npts < 2) {
     rc = 0;
     goto done;
   }
+  /* Constant: within 1e-9 of its size over the study (round-off is not a
+   * trend); a copy: the same values as a metric drawn before it (a
+   * monotonic Q has Q@max = Q@end). Both are named, not drawn. */
+  for (size_t j = 0; j < nmetric; ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    copy_of[j] = -1;
+    for (size_t i = 0; i < npts; ++i)
+      if (isfinite(pts[i].m[j])) {
+        lo = fmin(lo, pts[i].m[j]);
+        hi = fmax(hi, pts[i].m[j]);
+      }
+    constant[j] = !(hi > lo) || hi - lo <= 1e-9 * fmax(fabs(hi), fabs(lo));
+    for (size_t k = 0; !constant[j] && k < j && copy_of[j] < 0; ++k) {
+      int same = !constant[k] && copy_of[k] < 0;
+      for (size_t i = 0; same && i < npts; ++i)
+        same = pts[i].m[j] == pts[i].m[k] ||
+               (isnan(pts[i].m[j]) && isnan(pts[i].m[k]));
+      if (same)
+        copy_of[j] = (int)k;
+    }
+  }
   qsort(pts, npts, sizeof *pts, cmp_point);
   {
     size_t drawn = 0, cols, rows;
     for (size_t j = 0; j < nmetric; ++j)
-      drawn += !constant[j];
+      drawn += !constant[j] && copy_of[j] < 0;
     if (!drawn)
       goto done;
     cols = drawn < 3 ? drawn : 3;
@@ -1270,7 +1288,7 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
     {
       int firstpanel = 1;
       for (size_t j = 0; j < nmetric; ++j) {
-        if (constant[j])
+        if (constant[j] || copy_of[j] >= 0)
           continue;
         fprintf(o, "set title \"%s\" noenhanced\nset xlabel \"%s\" "
                    "noenhanced\n",
@@ -1301,6 +1319,10 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
           strcpy(b, "empty");
         fprintf(o, " %s = %s;", hf[metric[j]], b);
       }
+    fputs("\n# The same as another metric (not drawn):", o);
+    for (size_t j = 0; j < nmetric; ++j)
+      if (copy_of[j] >= 0)
+        fprintf(o, " %s = %s;", hf[metric[j]], hf[metric[copy_of[j]]]);
     fputc('\n', o);
     if (fz_outfile_commit(out, err) < 0) {
       rc = -1;

@@ -147,7 +147,11 @@ defaults:
                       # (default 15)
     plots: true       # true | false: write gnuplot scripts of the paper's
                       # figures to <outdir>/plots and draw them (SVG, PNG) if
-                      # gnuplot was found at configure time (default true)
+                      # gnuplot was found at configure time; a case with a
+                      # sweep gets plots/NAME-sweep (default true)
+    variants: false   # a case with a sweep: also each variant's rows, in
+                      # <outdir>/NAME/00042.csv (CASE.csv's columns), one per
+                      # variant (default false: NAME/summary.csv only)
   body2:              # the driven body, for the dynamic mode and frequencies:
                       # a block of the material centred on the body-2 frame
                       # origin (the paper's body 2: x from 150 to 250 mm)
@@ -182,3 +186,46 @@ cases:
                       # omitted keys take the plugin's defaults (the paper's data)
     # Any section of `defaults:` may be repeated here, key by key, e.g.:
     drive: {to: 90}
+
+  # A parameter study: the case's variants, one per combination of values
+  # (DESIGN.md 6.4). A variant is the case with the varied keys written in:
+  # merged and validated like any case, so a combination the case cannot take
+  # (3 control points of degree 3, a plugin's own rule, a Newton failure, a
+  # path that buckles) is that variant's row with status failed and the
+  # reason; the others go on and the exit status is 1. Output:
+  # <outdir>/NAME/summary.csv, one row per variant in variant order (0, 1,
+  # ...): variant, status (ok | failed | pending: not solved yet, after an
+  # interrupt), the varied keys' values, then for every column of the case's
+  # CSV (the path's coordinate theta_deg aside) Q@start, Q@end, Q@min, Q@max
+  # (a beam label column: at start and end only), allowable_rotation_deg
+  # (with a yield strength; empty when not reached), control_points (per
+  # beam, the chosen ones with accuracy), error_estimate (with accuracy or
+  # estimate), message (the warnings of an ok variant, the reason of a failed
+  # one; quoted when it holds a comma). Its bytes do not depend on -j, on
+  # --shard and merge, or on MPI ranks. No NAME.csv is written for it.
+  - name: neck
+    hinge: {plugin: circular}
+    material: {E: 70000, yield_strength: 280}
+    output: {quantities: [torque, stiffness, stress]}
+    sweep:
+      mode: grid      # grid: every combination, the first key slowest |
+                      # zip: the lists in lockstep (one length) | random:
+                      # samples uniform in the ranges (default grid)
+      # samples: 1000 # random only: the variants, 1..1e9 (required there)
+      # seed: 1       # random only: 0..2^53 (default 1); the samples depend on
+                      # the seed and the variant only (any thread, shard, rank)
+      vary:           # required, 1..8 keys: any scalar key of the case by its
+                      # dotted path: hinge.params.NAME, material.E,
+                      # section.depth, discretization.control_points,
+                      # drive.to, solver.tolerance, body2.mass, output.every,
+                      # loads[N].moment, loads[N].force[0] (or [1]),
+                      # loads[N].at[0] (or [1]), loads[N].frame (N from 1, a
+                      # load the case's own list has); not drive.kind (it
+                      # changes the columns), lists, name or hinge.plugin
+        hinge.params.tmin: {from: 0.5, to: 3, steps: 11}  # linear, steps >= 2
+        section.depth: {from: 1, to: 100, steps: 3, scale: log}  # geometric:
+                      # from and to of one sign, not 0
+        discretization.knots: {values: [uniform, graded]}  # as written: numbers
+                      # or words; each value is checked as its key checks it
+                      # (a plugin parameter against its range), an integer
+                      # key's range must give integers (random rounds them)
