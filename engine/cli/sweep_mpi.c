@@ -10,6 +10,10 @@
 #include <mpi.h>
 
 static int started, rank, ranks = 1;
+/* The sends under way and their buffers. */
+static MPI_Request *reqs;
+static void **bufs;
+static int nreq, capreq;
 
 void sweep_mpi_init(int *argc, char ***argv) {
   int provided;
@@ -22,6 +26,12 @@ void sweep_mpi_init(int *argc, char ***argv) {
 }
 
 void sweep_mpi_finalize(void) {
+  sweep_mpi_sent(1);
+  free(reqs);
+  free(bufs);
+  reqs = NULL;
+  bufs = NULL;
+  nreq = capreq = 0;
   if (started)
     MPI_Finalize();
   started = 0;
@@ -35,6 +45,49 @@ int sweep_mpi_send(int to, int tag, const void *buf, size_t n) {
                  MPI_SUCCESS
              ? 0
              : -1;
+}
+
+void sweep_mpi_sent(int wait) {
+  int i = 0;
+  while (i < nreq) {
+    int done = 0;
+    if (wait)
+      MPI_Wait(&reqs[i], MPI_STATUS_IGNORE), done = 1;
+    else
+      MPI_Test(&reqs[i], &done, MPI_STATUS_IGNORE);
+    if (done) {
+      free(bufs[i]);
+      reqs[i] = reqs[--nreq];
+      bufs[i] = bufs[nreq];
+    } else {
+      ++i;
+    }
+  }
+}
+
+int sweep_mpi_isend(int to, int tag, void *buf, size_t n) {
+  if (nreq == capreq) {
+    const int cap = capreq ? 2 * capreq : 64;
+    MPI_Request *r = realloc(reqs, (size_t)cap * sizeof *r);
+    void **b;
+    if (r)
+      reqs = r;
+    b = r ? realloc(bufs, (size_t)cap * sizeof *b) : NULL;
+    if (!b) { /* no room to track it: send it the slow way */
+      const int rc = sweep_mpi_send(to, tag, buf, n);
+      free(buf);
+      return rc;
+    }
+    bufs = b;
+    capreq = cap;
+  }
+  if (MPI_Isend(buf, (int)n, MPI_BYTE, to, tag, MPI_COMM_WORLD,
+                &reqs[nreq]) != MPI_SUCCESS) {
+    free(buf);
+    return -1;
+  }
+  bufs[nreq++] = buf;
+  return 0;
 }
 
 int sweep_mpi_probe(int *from, int *tag, size_t *n) {
@@ -76,6 +129,12 @@ int sweep_mpi_send(int to, int tag, const void *buf, size_t n) {
   (void)to, (void)tag, (void)buf, (void)n;
   return -1;
 }
+int sweep_mpi_isend(int to, int tag, void *buf, size_t n) {
+  (void)to, (void)tag, (void)n;
+  free(buf);
+  return -1;
+}
+void sweep_mpi_sent(int wait) { (void)wait; }
 int sweep_mpi_probe(int *from, int *tag, size_t *n) {
   (void)from, (void)tag, (void)n;
   return 0;

@@ -258,8 +258,10 @@ static void serve(pool *p) {
       }
       p->remote_out += k;
       pthread_mutex_unlock(&p->mu);
-      sweep_mpi_send(from, FZ_MSG_JOBS, jobs, k * sizeof *jobs);
-      free(jobs);
+      if (jobs)
+        sweep_mpi_isend(from, FZ_MSG_JOBS, jobs, k * sizeof *jobs);
+      else
+        sweep_mpi_send(from, FZ_MSG_JOBS, "", 0);
     } else if (tag == FZ_MSG_ROW && n > sizeof(wire_job)) {
       wire_job h;
       memcpy(&h, buf, sizeof h);
@@ -305,12 +307,12 @@ static int remote_loop(pool *p) {
       }
       memcpy(msg, &h, sizeof h);
       memcpy(msg + sizeof h, batch[j].row, len + 1);
-      sweep_mpi_send(0, FZ_MSG_ROW, msg, sizeof h + len + 1);
-      free(msg);
+      sweep_mpi_isend(0, FZ_MSG_ROW, msg, sizeof h + len + 1);
       free(batch[j].row);
       quiet = 0;
     }
     free(batch);
+    sweep_mpi_sent(0);
     if (!requested && !p->exhausted && queued < (size_t)want / 2) {
       sweep_mpi_send(0, FZ_MSG_REQUEST, &want, sizeof want);
       requested = 1;
@@ -358,11 +360,12 @@ static int remote_loop(pool *p) {
                p->ndone == 0;
     pthread_mutex_unlock(&p->mu);
     if (finished) {
+      sweep_mpi_sent(1); /* every row there before the last word */
       sweep_mpi_send(0, FZ_MSG_DONE, "", 0);
       return 0;
     }
     if (quiet)
-      usleep(1000);
+      usleep(500);
   }
 }
 
@@ -628,7 +631,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
   pthread_t *tids = NULL;
   int nt = 0, rc = 0;
   size_t total = 0, finished = 0, failed = 0, resumed = 0;
-  double t0 = now_s(), last_progress = 0;
+  double t0 = now_s(), last_progress = 0, last_serve = 0;
 
   memset(&p, 0, sizeof p);
   memset(t, 0, sizeof *t);
@@ -739,13 +742,19 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
         continue;
       }
       clock_gettime(CLOCK_REALTIME, &ts);
-      ts.tv_nsec += (p.ranks_active > 0 ? 2 : 20) * 1000 * 1000;
+      ts.tv_nsec += (p.ranks_active > 0 ? 500 : 20000) * 1000;
       if (ts.tv_nsec >= 1000000000L) {
         ts.tv_nsec -= 1000000000L;
         ++ts.tv_sec;
       }
       pthread_mutex_unlock(&p.mu);
-      serve(&p); /* (rank 0: the other ranks' requests and rows) */
+      /* Rank 0: the other ranks' requests and rows, every 0.2 ms at most
+       * (a probe polls MPI's transports, tens of microseconds). */
+      if (p.ranks_active > 0 && now_s() - last_serve >= 2e-4) {
+        serve(&p);
+        sweep_mpi_sent(0);
+        last_serve = now_s();
+      }
       pthread_mutex_lock(&p.mu);
       if (!p.ndone)
         pthread_cond_timedwait(&p.cv, &p.mu, &ts);

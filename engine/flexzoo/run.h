@@ -197,6 +197,8 @@ int fz_shape_row_write(FILE *f, const fz_run_result *res,
 /** One variant's rows, summed up column by column (DESIGN.md 6.4). */
 typedef struct fz_summary_stats {
   size_t rows;
+  size_t ncols;              /**< the columns summed up (set by the first row) */
+  int slot[FZ_SUMMARY_MAX];  /**< their values' places in a row */
   double first[FZ_SUMMARY_MAX], last[FZ_SUMMARY_MAX];
   double min[FZ_SUMMARY_MAX], max[FZ_SUMMARY_MAX]; /**< finite values only */
 } fz_summary_stats;

@@ -468,10 +468,15 @@ void fz_summary_stats_init(fz_summary_stats *st) {
 
 void fz_summary_stats_add(fz_summary_stats *st, const fz_case *c,
                           const fz_sample *row) {
-  columns cols;
-  summary_columns(c, &cols);
-  for (size_t k = 0; k < cols.n && k < FZ_SUMMARY_MAX; ++k) {
-    const double x = value(row, cols.slot[k]);
+  if (st->rows == 0) { /* the columns once, not at every row */
+    columns cols;
+    summary_columns(c, &cols);
+    st->ncols = cols.n < FZ_SUMMARY_MAX ? cols.n : FZ_SUMMARY_MAX;
+    for (size_t k = 0; k < st->ncols; ++k)
+      st->slot[k] = cols.slot[k];
+  }
+  for (size_t k = 0; k < st->ncols; ++k) {
+    const double x = value(row, st->slot[k]);
     if (st->rows == 0) {
       st->first[k] = x;
       st->min[k] = INFINITY;
