@@ -144,6 +144,7 @@ AM_TESTS_ENVIRONMENT = \
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins'; export FLEXZOO_PLUGIN_PATH; \
 	FZ_TOP_SRCDIR='$(abs_top_srcdir)'; export FZ_TOP_SRCDIR; \
 	FZ_TOP_BUILDDIR='$(abs_top_builddir)'; export FZ_TOP_BUILDDIR; \
+	FZ_SANITIZERS='$(FZ_SAN_CFLAGS)'; export FZ_SANITIZERS; \
 	CC='$(CC)'; export CC;
 noinst_HEADERS += tests/tap.h tests/exact.h tests/caserun.h
 EXTRA_DIST += tests/tap.sh

@@ -185,6 +185,10 @@ cases:
       vary:
         material.E: {from: 1000, to: 100000, steps: NV}
 EOS
+if [ -n "${FZ_SANITIZERS:-}" ]; then
+  skip "built with sanitizers (ASan's quarantine holds freed memory)" \
+    "10^4 variants peak at the memory of 10^3 (within 10 MB)"
+else
 sed 's/NV/1000/' "$tmp/m.yaml" >"$tmp/m3.yaml"
 sed 's/NV/10000/' "$tmp/m.yaml" >"$tmp/m4.yaml"
 "$maxrss" "$flexzoo" run -q -j 2 -o "$tmp/m3" "$tmp/m3.yaml" 2>"$tmp/m3.err"
@@ -192,9 +196,11 @@ r3=$(sed -n 's/^maxrss: //p' "$tmp/m3.err")
 "$maxrss" "$flexzoo" run -q -j 2 -o "$tmp/m4" "$tmp/m4.yaml" 2>"$tmp/m4.err"
 rc=$?
 r4=$(sed -n 's/^maxrss: //p' "$tmp/m4.err")
-[ $rc -eq 0 ] && [ "$(wc -l <"$tmp/m4/mem/summary.csv")" -eq 10001 ] &&
+[ $rc -eq 0 ] && [ -n "$r3" ] && [ -n "$r4" ] &&
+  [ "$(wc -l <"$tmp/m4/mem/summary.csv")" -eq 10001 ] &&
   [ $((r4 - r3)) -lt 10240 ]
 ok $? "10^4 variants peak at ${r4:-?} KiB, 10^3 at ${r3:-?} KiB (within 10 MB)"
+fi
 
 # MPI (built --with-mpi): three ranks, the same bytes.
 if ! "$flexzoo" --version | grep -q MPI; then

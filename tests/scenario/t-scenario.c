@@ -185,7 +185,7 @@ static void test_share(void) {
            "no discretisation given: accuracy 1e-6, degree 5, 6 Gauss "
            "points, graded knots");
     tap_ok(
-        s->ncases == 1 && strcmp(c->name, "leaf") == 0 &&
+        s->ncases == 2 && strcmp(c->name, "leaf") == 0 &&
             strcmp(c->plugin, "leaf") == 0 && c->material.E == d.material.E &&
             c->material.nu == d.material.nu &&
             c->material.density == d.material.density && c->depth == d.depth &&
@@ -194,6 +194,11 @@ static void test_share(void) {
             memcmp(&c->solver, &d.solver, sizeof d.solver) == 0 &&
             memcmp(&c->output, &d.output, sizeof d.output) == 0,
         "reference.yaml documents exactly the built-in defaults");
+    tap_ok(s->ncases == 2 && s->cases[1].sweep &&
+               s->cases[1].sweep->naxes == 3 &&
+               s->cases[1].sweep->nvariants == 66 &&
+               s->cases[1].sweep->mode == FZ_SWEEP_GRID,
+           "reference.yaml's study: a grid of 11 x 3 x 2 = 66 variants");
   } else {
     tap_ok(0, "reference.yaml values (not parsed)");
   }
@@ -978,7 +983,7 @@ static void test_hostile_more(void) {
 }
 
 int main(void) {
-  tap_plan(161 + 32);
+  tap_plan(162 + 32);
   test_share();
   test_defaults();
   test_merge();

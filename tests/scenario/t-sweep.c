@@ -44,10 +44,14 @@ static void expect_err(const char *sweep, const char *extra,
   fz_scenario_free(s);
 }
 
+/* (buffers in turn: a check and its message call it ten times, in an
+ * order C leaves open) */
 static const char *value(const fz_scenario *s, size_t v, int k) {
-  static char text[48];
-  fz_sweep_value(s->cases[0].sweep, v, k, text, NULL);
-  return text;
+  static char text[16][48];
+  static int turn;
+  char *t = text[turn++ % 16];
+  fz_sweep_value(s->cases[0].sweep, v, k, t, NULL);
+  return t;
 }
 
 static void test_grid(void) {
