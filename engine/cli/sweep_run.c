@@ -611,9 +611,12 @@ int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
   return rc;
 }
 
+/* "variants done/all (failed), rate, ETA"; the rate counts only what this
+ * run solved (not the @p resumed rows of an earlier one). */
 static void progress_line(size_t done, size_t total, size_t failed,
-                          double t0, int final) {
-  const double dt = now_s() - t0, rate = dt > 0 ? (double)done / dt : 0.0;
+                          size_t resumed, double t0, int final) {
+  const double dt = now_s() - t0,
+               rate = dt > 0 ? (double)(done - resumed) / dt : 0.0;
   const double eta = rate > 0 ? (double)(total - done) / rate : 0.0;
   fprintf(stderr, "\rflexzoo: %zu/%zu variants", done, total);
   if (failed)
@@ -786,13 +789,15 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
       p.quit = 1;
       pthread_mutex_unlock(&p.mu);
     }
-    if (o->progress && (now_s() - last_progress > 0.25 || all_done)) {
-      progress_line(finished, total, failed, t0, all_done);
+    if (o->progress && !all_done && now_s() - last_progress > 0.25) {
+      progress_line(finished, total, failed, resumed, t0, 0);
       last_progress = now_s();
     }
     if (all_done && nb == 0)
       break;
   }
+  if (o->progress)
+    progress_line(finished, total, failed, resumed, t0, 1);
   for (int i = 0; i < nt; ++i)
     pthread_join(tids[i], NULL);
   if (p.nomem) {
