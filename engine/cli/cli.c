@@ -54,7 +54,8 @@ static const char usage_text[] =
     "  -V, --version        version\n"
     "\n"
     "environment: FLEXZOO_PLUGIN_PATH (colon-separated plugin directories),\n"
-    "  FLEXZOO_GNUPLOT (the gnuplot to draw with)\n"
+    "  FLEXZOO_GNUPLOT (the gnuplot to draw with), FLEXZOO_CHECKPOINT_S\n"
+    "  (s between a study's checkpoints of its summary; default 60)\n"
     "exit status: 0 ok, 1 scenario or solver error, 2 usage error\n";
 
 /* When main() started (CLOCK_MONOTONIC, s), for the fixed costs in

@@ -33,6 +33,7 @@ typedef struct sink {
   fz_outfile *out;
   size_t nfields;       /* fields of the header (for pending rows) */
   char *header;
+  char name[FZ_NAME_MAX + 32]; /* the summary's file name */
 } sink;
 
 typedef struct done_row {
@@ -613,6 +614,63 @@ int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
 
 /* "variants done/all (failed), rate, ETA"; the rate counts only what this
  * run solved (not the @p resumed rows of an earlier one). */
+/* A checkpoint: the summary as it stands (the rows done, the rest pending)
+ * put in place, then written anew from it, as --resume would: a study
+ * killed outright (SIGKILL, a lost node) resumes from its last one. */
+static int checkpoint(pool *p, sink *k) {
+  fz_error err = {0};
+  int missing;
+  FILE *f;
+  if (flush_sink(p, k) < 0)
+    return -1;
+  if (!k->old && !(k->old = calloc(k->count ? k->count : 1, 1)))
+    return -1;
+  for (size_t li = 0; li < k->next; ++li)
+    k->old[li] = 1;
+  for (size_t li = k->next; li < k->count; ++li) {
+    char *r = li - k->next < k->cap ? k->ring[li % k->cap] : NULL;
+    int rc;
+    if (r) { /* done, waiting for an earlier one: kept as old */
+      rc = write_row(p, k, r);
+      free(r);
+      k->ring[li % k->cap] = NULL;
+      k->old[li] = 1;
+    } else if (k->old[li]) {
+      const char *o = old_row(k, li, p->o);
+      rc = o ? write_row(p, k, o) : -1;
+    } else {
+      char *pr = pending_row(k, sweep_variant_of(p, 0, li));
+      rc = pr ? write_row(p, k, pr) : -1;
+      free(pr);
+    }
+    if (rc < 0)
+      return -1;
+  }
+  fz_outfile_set_rows(k->out, (long)k->count);
+  pthread_mutex_lock(&p->io);
+  if (fz_outfile_commit(k->out, &err) < 0) {
+    pthread_mutex_unlock(&p->io);
+    k->out = NULL;
+    fprintf(stderr, "flexzoo: %s\n", err.msg);
+    return -1;
+  }
+  k->out = fz_outfile_create(p->d, k->name, &err);
+  pthread_mutex_unlock(&p->io);
+  if (k->oldf)
+    fclose(k->oldf);
+  k->oldf = NULL;
+  if (!k->out || !(f = fz_outdir_read(p->d, k->name, &missing, &err)) ||
+      getline(&k->oldline, &k->oldcap, f) <= 0) {
+    fprintf(stderr, "flexzoo: checkpoint of %s: %s\n", k->name,
+            err.msg[0] ? err.msg : "cannot read it back");
+    return -1;
+  }
+  k->oldf = f;
+  fputs(k->header, fz_outfile_stream(k->out));
+  k->next = 0;
+  return flush_sink(p, k);
+}
+
 static void progress_line(size_t done, size_t total, size_t failed,
                           size_t resumed, double t0, int final) {
   const double dt = now_s() - t0,
@@ -635,6 +693,10 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
   int nt = 0, rc = 0;
   size_t total = 0, finished = 0, failed = 0, resumed = 0;
   double t0 = now_s(), last_progress = 0, last_serve = 0;
+  /* Checkpoints: every minute, and never more than a twentieth of the
+   * time (FLEXZOO_CHECKPOINT_S sets the minute). */
+  const char *cps = getenv("FLEXZOO_CHECKPOINT_S");
+  double every = cps && *cps ? strtod(cps, NULL) : 60.0, last_cp = now_s();
 
   memset(&p, 0, sizeof p);
   memset(t, 0, sizeof *t);
@@ -682,6 +744,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
       k->nfields += *q == ',';
     ++k->nfields;
     sweep_summary_name(c, o, name, sizeof name);
+    snprintf(k->name, sizeof k->name, "%s", name);
     if (o->resume && load_old(&p, k, name, &resumed, &failed) < 0) {
       rc = -1;
       goto done;
@@ -788,6 +851,20 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
       pthread_mutex_lock(&p.mu);
       p.quit = 1;
       pthread_mutex_unlock(&p.mu);
+    }
+    if (!all_done && rc == 0 && every > 0 && now_s() - last_cp > every) {
+      const double tc = now_s();
+      for (int i = 0; i < p.nsinks && rc == 0; ++i)
+        if (checkpoint(&p, &p.sinks[i]) < 0)
+          rc = -1;
+      last_cp = now_s();
+      if (20.0 * (last_cp - tc) > every)
+        every = 20.0 * (last_cp - tc);
+      if (rc < 0) {
+        pthread_mutex_lock(&p.mu);
+        p.quit = 1;
+        pthread_mutex_unlock(&p.mu);
+      }
     }
     if (o->progress && !all_done && now_s() - last_progress > 0.25) {
       progress_line(finished, total, failed, resumed, t0, 0);

@@ -130,6 +130,21 @@ ok $? "--resume completes the same summary, byte for byte"
 diag "$tmp/resume.err"
 sed 's/^\(5,ok,\)[^,]*/\19.99/' "$tmp/cut/notch/summary.csv" >"$tmp/x" &&
   mv "$tmp/x" "$tmp/cut/notch/summary.csv"
+# Killed outright (SIGKILL: nothing can be written then): the last
+# checkpoint (every FLEXZOO_CHECKPOINT_S, a minute by default) resumes.
+FLEXZOO_CHECKPOINT_S=0.2 "$flexzoo" run -q -j 2 -o "$tmp/k9" "$tmp/big.yaml" \
+  >/dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -KILL $pid
+wait $pid 2>/dev/null
+done9=$(grep -c ',ok,' "$tmp/k9/notch/summary.csv" 2>/dev/null)
+pending9=$(grep -c ',pending,' "$tmp/k9/notch/summary.csv" 2>/dev/null)
+[ "${done9:-0}" -gt 0 ] && [ "${pending9:-0}" -gt 0 ]
+ok $? "SIGKILL: the last checkpoint's summary is there (${done9:-0} ok, ${pending9:-0} pending)"
+fz resume9 run -q -j 2 --resume -o "$tmp/k9" "$tmp/big.yaml"
+[ $rc -eq 0 ] && cmp -s "$tmp/full/notch/summary.csv" "$tmp/k9/notch/summary.csv"
+ok $? "--resume after SIGKILL completes the same summary, byte for byte"
 cp "$tmp/cut/flexzoo-run.json" "$tmp/manifest.before"
 fz tamper run -q --resume -o "$tmp/cut" "$tmp/big.yaml"
 [ $rc -eq 1 ] && grep -q 'cannot resume .*summary.csv:7: variant 5 has hinge.params.tmin = 9.99 there' "$tmp/tamper.err" &&
