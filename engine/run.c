@@ -15,6 +15,17 @@
 #include "util/cputime.h"
 #include "util/error_util.h"
 
+/* "a, b, c": the names of hinge @p t's parameters, for messages. */
+static const char *param_names(const fz_hinge_type *t, char *list,
+                               size_t size) {
+  list[0] = '\0';
+  for (size_t j = 0; j < t->nparams; ++j) {
+    strncat(list, j ? ", " : "", size - strlen(list) - 1);
+    strncat(list, t->params[j].name, size - strlen(list) - 1);
+  }
+  return t->nparams ? list : "none";
+}
+
 int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
                    double *values, fz_error *err) {
   size_t i;
@@ -26,16 +37,12 @@ int fz_case_params(const fz_case *c, const fz_hinge_type *t, const char *file,
       if (strcmp(pv->name, t->params[i].name) == 0)
         break;
     if (i == t->nparams) {
-      char list[512] = "";
-      for (size_t j = 0; j < t->nparams; ++j) {
-        strncat(list, j ? ", " : "", sizeof list - strlen(list) - 1);
-        strncat(list, t->params[j].name, sizeof list - strlen(list) - 1);
-      }
+      char list[512];
       return fz_error_set(err, -1,
                           "%s:%u:%u: hinge '%s' has no parameter '%s' "
                           "(its parameters: %s)",
                           file, pv->mark.line, pv->mark.col, t->name, pv->name,
-                          t->nparams ? list : "none");
+                          param_names(t, list, sizeof list));
     }
     if (!(pv->value >= t->params[i].min && pv->value <= t->params[i].max)) {
       char v[32], lo[32], hi[32];
@@ -66,16 +73,12 @@ static int sweep_params(const fz_case *c, const fz_hinge_type *t,
       if (strcmp(name, t->params[i].name) == 0)
         break;
     if (i == t->nparams) {
-      char list[512] = "";
-      for (size_t j = 0; j < t->nparams; ++j) {
-        strncat(list, j ? ", " : "", sizeof list - strlen(list) - 1);
-        strncat(list, t->params[j].name, sizeof list - strlen(list) - 1);
-      }
+      char list[512];
       return fz_error_set(err, -1,
                           "%s:%u:%u: hinge '%s' has no parameter '%s' to vary "
                           "(its parameters: %s)",
                           file, ax->mark.line, ax->mark.col, t->name, name,
-                          t->nparams ? list : "none");
+                          param_names(t, list, sizeof list));
     }
     for (size_t j = 0; j < (ax->kind == FZ_AXIS_VALUES ? ax->count : 2); ++j) {
       const double x = ax->kind == FZ_AXIS_VALUES ? strtod(ax->values[j], NULL)

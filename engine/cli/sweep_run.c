@@ -146,26 +146,22 @@ static void sweep_put_row(pool *p, int si, size_t li, char *row, int status,
   if (p->ndone == p->capdone) {
     const size_t cap = p->capdone ? 2 * p->capdone : 64;
     done_row *n = realloc(p->done, cap * sizeof *n);
-    if (!n) {
-      p->nomem = 1;
-      p->quit = 1;
-      free(row);
-      if (local)
-        --p->inflight;
-      else
-        --p->remote_out;
-      pthread_cond_broadcast(&p->cv);
-      pthread_mutex_unlock(&p->mu);
-      return;
+    if (n) {
+      p->done = n;
+      p->capdone = cap;
     }
-    p->done = n;
-    p->capdone = cap;
   }
-  p->done[p->ndone].si = si;
-  p->done[p->ndone].li = li;
-  p->done[p->ndone].row = row;
-  p->done[p->ndone].status = status;
-  ++p->ndone;
+  if (p->ndone < p->capdone) {
+    p->done[p->ndone].si = si;
+    p->done[p->ndone].li = li;
+    p->done[p->ndone].row = row;
+    p->done[p->ndone].status = status;
+    ++p->ndone;
+  } else { /* no room for it: the study ends (out of memory) */
+    p->nomem = 1;
+    p->quit = 1;
+    free(row);
+  }
   if (local)
     --p->inflight;
   else
