@@ -680,6 +680,9 @@ static void model_geometry(const fz_model *m, fz_plot_geometry *g) {
   free(q);
 }
 
+/* Rank 0 of several: the others are in the study and wait for its word. */
+static int ranks_wait;
+
 static int online_cpus(void) {
   const long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n >= 1 ? (int)(n < 1024 ? n : 1024) : 1;
@@ -742,6 +745,8 @@ static int cmd_run(const options *o) {
       fz_registry_free(r);
       return rc;
     }
+    /* The other ranks now wait for work from this one. */
+    ranks_wait = nswept > 0;
   }
   if (o->shard_n > 1 && !nswept) {
     fprintf(stderr, "flexzoo: --shard: %s has no case with a sweep\n",
@@ -1065,6 +1070,8 @@ int main(int argc, char **argv) {
                       : sweep_merge(o.args[0], o.quiet);
   else
     rc = usage_error("unknown command", o.command);
+  if (ranks_wait) /* (whatever ended the run on rank 0) */
+    sweep_release_ranks();
   sweep_mpi_finalize();
   return finish_stdout(rc);
 }

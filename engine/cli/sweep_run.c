@@ -682,6 +682,29 @@ static void progress_line(size_t done, size_t total, size_t failed,
   fputs(final ? "\n" : "   ", stderr);
 }
 
+/* Rank 0 has told every other rank that there is nothing (more) to do. */
+static int ranks_released;
+
+void sweep_release_ranks(void) {
+  pool p;
+  if (sweep_mpi_rank() != 0 || sweep_mpi_ranks() < 2 || ranks_released)
+    return;
+  memset(&p, 0, sizeof p);
+  pthread_mutex_init(&p.mu, NULL);
+  pthread_cond_init(&p.cv, NULL);
+  p.quit = 1; /* every request answered with no jobs */
+  p.ranks_active = sweep_mpi_ranks() - 1;
+  while (p.ranks_active > 0) {
+    serve(&p);
+    sweep_mpi_sent(0);
+    usleep(500);
+  }
+  sweep_mpi_sent(1);
+  pthread_mutex_destroy(&p.mu);
+  pthread_cond_destroy(&p.cv);
+  ranks_released = 1;
+}
+
 int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
               const sweep_opts *o, sweep_totals *t) {
   pool p;
@@ -873,6 +896,8 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     progress_line(finished, total, failed, resumed, t0, 1);
   for (int i = 0; i < nt; ++i)
     pthread_join(tids[i], NULL);
+  if (p.ranks_active == 0)
+    ranks_released = 1;
   if (p.nomem) {
     fprintf(stderr, "flexzoo: out of memory in the study\n");
     rc = -1;

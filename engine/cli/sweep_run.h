@@ -33,6 +33,11 @@ void sweep_summary_name(const fz_case *c, const sweep_opts *o, char *buf,
 int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
               const sweep_opts *o, sweep_totals *t);
 
+/* Rank 0, leaving without (or after) a study: answer the other ranks'
+ * requests with "no more" until each has said it is done, so that none
+ * waits for ever. A no-op on one rank or once done. */
+void sweep_release_ranks(void);
+
 /* --resume, before anything is solved or written: every swept case's
  * earlier summary in @p d must be this study's. 0, or -1 (printed). */
 int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
