@@ -947,13 +947,11 @@ static int cmd_run(const options *o) {
       signal((int)sweep_stop, SIG_DFL);
       raise((int)sweep_stop);
     }
-    if (rc == EXIT_OK && st.failed) {
+    if (rc == EXIT_OK && st.failed) /* (after the figures: exit 1 below) */
       fprintf(stderr,
               "flexzoo: %zu of %zu variant%s failed (status failed in the "
               "summary, with the reason)\n",
               st.failed, st.variants, st.variants == 1 ? "" : "s");
-      rc = EXIT_FAIL;
-    }
     /* A whole study's figure (a shard's is drawn by merge). */
     for (int i = 0; o->shard_n == 1 && i < s->ncases; ++i) {
       const fz_case *c = &s->cases[i];
@@ -1028,6 +1026,9 @@ static int cmd_run(const options *o) {
   }
   if (write_manifest(d, &info, 1) < 0)
     rc = EXIT_FAIL;
+  /* A failed variant is a row, and the study's end: exit 1 says so. */
+  if (rc == EXIT_OK && st.failed)
+    rc = EXIT_FAIL;
   catch_signals(NULL);
   free(geo);
   fz_outdir_close(d);
@@ -1072,6 +1073,8 @@ int main(int argc, char **argv) {
     rc = usage_error("unknown command", o.command);
   if (ranks_wait) /* (whatever ended the run on rank 0) */
     sweep_release_ranks();
+  if (rc != EXIT_OK && sweep_mpi_rank() > 0)
+    sweep_mpi_abort(rc); /* rank 0 would wait for this one for ever */
   sweep_mpi_finalize();
   return finish_stdout(rc);
 }

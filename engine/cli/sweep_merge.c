@@ -174,6 +174,8 @@ int sweep_merge(const char *dir, int quiet) {
     int n = 0, sfd;
     size_t rows = 0;
     if (e->d_name[0] == '.' || strlen(e->d_name) >= FZ_NAME_MAX ||
+        strspn(e->d_name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                          "0123456789._-") != strlen(e->d_name) ||
         fstatat(dirfd(top), e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 ||
         !S_ISDIR(st.st_mode))
       continue;

@@ -15,10 +15,24 @@ static MPI_Request *reqs;
 static void **bufs;
 static int nreq, capreq;
 
+/* Started by a launcher (mpirun, mpiexec, srun)? Each says so in the
+ * environment; a flexzoo run by hand stays one process without MPI (a
+ * singleton MPI_Init costs tens of milliseconds and writes session files). */
+static int launched(void) {
+  static const char *const vars[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE",
+                                     "PMI_RANK", "PMIX_RANK",
+                                     "MPI_LOCALNRANKS", NULL};
+  for (int i = 0; vars[i]; ++i)
+    if (getenv(vars[i]))
+      return 1;
+  return 0;
+}
+
 void sweep_mpi_init(int *argc, char ***argv) {
   int provided;
-  if (MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided) !=
-      MPI_SUCCESS)
+  if (!launched() ||
+      MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided) !=
+          MPI_SUCCESS)
     return;
   started = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -183,8 +183,10 @@ static char *sweep_solve(pool *p, int si, size_t li, int *status) {
     pthread_mutex_lock(&p->io);
     csv = fz_outfile_create(p->d, name, &err);
     pthread_mutex_unlock(&p->io);
-    if (!csv)
-      fprintf(stderr, "flexzoo: %s\n", err.msg);
+    if (!csv) { /* the variant is not done without its file */
+      *status = FZ_VARIANT_FAILED;
+      return fz_summary_row(k->c, v, NULL, NULL, err.msg);
+    }
   }
   *status = fz_variant_run(p->s, k->ci, v, p->reg,
                            csv ? fz_outfile_stream(csv) : NULL, &row);
@@ -192,8 +194,11 @@ static char *sweep_solve(pool *p, int si, size_t li, int *status) {
     fz_error err = {0};
     pthread_mutex_lock(&p->io);
     if (*status == FZ_VARIANT_OK) {
-      if (fz_outfile_commit(csv, &err) < 0)
-        fprintf(stderr, "flexzoo: %s\n", err.msg);
+      if (fz_outfile_commit(csv, &err) < 0) {
+        free(row);
+        *status = FZ_VARIANT_FAILED;
+        row = fz_summary_row(k->c, v, NULL, NULL, err.msg);
+      }
     } else {
       fz_outfile_abort(csv);
     }
@@ -415,6 +420,8 @@ static char *pending_row(const sink *k, size_t v) {
 static const char *old_row(sink *k, size_t li, const sweep_opts *o) {
   const size_t v = (size_t)o->shard_k + li * (size_t)o->shard_n;
   ssize_t n;
+  if (!k->oldf)
+    return NULL;
   while ((n = getline(&k->oldline, &k->oldcap, k->oldf)) > 0)
     if (strtoull(k->oldline, NULL, 10) == v)
       return k->oldline;
@@ -422,9 +429,10 @@ static const char *old_row(sink *k, size_t li, const sweep_opts *o) {
 }
 
 static int write_row(pool *p, sink *k, const char *row) {
-  FILE *f = fz_outfile_stream(k->out);
   (void)p;
-  return fputs(row, f) < 0 ? -1 : 0;
+  if (!k->out) /* (a checkpoint that failed: the study is ending) */
+    return -1;
+  return fputs(row, fz_outfile_stream(k->out)) < 0 ? -1 : 0;
 }
 
 /* Write what can be written: the rows from k->next on that are there. */
@@ -492,7 +500,7 @@ static size_t fields(const char *s, const char **f, size_t *len, size_t n) {
 /* --resume: read the earlier summary of sink @p k; every complete row
  * must be this study's (same variant, same values). */
 static int load_old(pool *p, sink *k, const char *name, size_t *resumed,
-                    size_t *failed) {
+                    size_t *failed, int keep) {
   fz_error err = {0};
   int missing;
   char *line = NULL;
@@ -537,10 +545,11 @@ static int load_old(pool *p, sink *k, const char *name, size_t *resumed,
     for (int a = 0; a < naxes; ++a) {
       char text[48];
       fz_sweep_value(k->c->sweep, v, a, text, NULL);
-      /* (a value with a comma is quoted in the file) */
-      if (!(fl[2 + a] == strlen(text) &&
-            memcmp(fv[2 + a], text, fl[2 + a]) == 0) &&
-          !(fl[2 + a] == strlen(text) + 2 && fv[2 + a][0] == '"')) {
+      const int quoted = fl[2 + a] >= 2 && fv[2 + a][0] == '"';
+      const char *fvv = quoted ? fv[2 + a] + 1 : fv[2 + a];
+      const size_t fll = quoted ? fl[2 + a] - 2 : fl[2 + a];
+      /* (a value with a comma is quoted in the file; none has a quote) */
+      if (!(fll == strlen(text) && memcmp(fvv, text, fll) == 0)) {
         fprintf(stderr,
                 "flexzoo: cannot resume %s/%s:%zu: variant %zu has %s = "
                 "%.*s there and %s in the scenario\n",
@@ -552,8 +561,16 @@ static int load_old(pool *p, sink *k, const char *name, size_t *resumed,
     if ((fl[1] == 2 && memcmp(fv[1], "ok", 2) == 0) ||
         (fl[1] == 6 && memcmp(fv[1], "failed", 6) == 0)) {
       k->old[li] = 1;
-      ++*resumed;
-      *failed += fl[1] == 6;
+      /* An ok variant's own file is kept too; without it, solved again. */
+      if (keep && fl[1] == 2 && k->c->output.variants) {
+        char file[FZ_NAME_MAX + 32];
+        fz_error kerr = {0};
+        snprintf(file, sizeof file, "%s/%05zu.csv", k->c->name, v);
+        if (fz_outdir_keep(p->d, file, -1, &kerr) < 0)
+          k->old[li] = 0;
+      }
+      *resumed += k->old[li];
+      *failed += k->old[li] && fl[1] == 6;
     }
   }
   free(line);
@@ -598,7 +615,7 @@ int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
       return -1;
     }
     sweep_summary_name(c, o, name, sizeof name);
-    rc = load_old(&p, &k, name, &resumed, &failed);
+    rc = load_old(&p, &k, name, &resumed, &failed, 0);
     free(k.header);
     free(k.old);
     free(k.oldline);
@@ -619,10 +636,15 @@ static int checkpoint(pool *p, sink *k) {
   FILE *f;
   if (flush_sink(p, k) < 0)
     return -1;
-  if (!k->old && !(k->old = calloc(k->count ? k->count : 1, 1)))
-    return -1;
-  for (size_t li = 0; li < k->next; ++li)
+  /* (the workers read old in take_job, under the lock) */
+  pthread_mutex_lock(&p->mu);
+  if (!k->old)
+    k->old = calloc(k->count ? k->count : 1, 1);
+  for (size_t li = 0; k->old && li < k->next; ++li)
     k->old[li] = 1;
+  pthread_mutex_unlock(&p->mu);
+  if (!k->old)
+    return -1;
   for (size_t li = k->next; li < k->count; ++li) {
     char *r = li - k->next < k->cap ? k->ring[li % k->cap] : NULL;
     int rc;
@@ -630,7 +652,9 @@ static int checkpoint(pool *p, sink *k) {
       rc = write_row(p, k, r);
       free(r);
       k->ring[li % k->cap] = NULL;
+      pthread_mutex_lock(&p->mu);
       k->old[li] = 1;
+      pthread_mutex_unlock(&p->mu);
     } else if (k->old[li]) {
       const char *o = old_row(k, li, p->o);
       rc = o ? write_row(p, k, o) : -1;
@@ -655,11 +679,13 @@ static int checkpoint(pool *p, sink *k) {
   if (k->oldf)
     fclose(k->oldf);
   k->oldf = NULL;
-  if (!k->out || !(f = fz_outdir_read(p->d, k->name, &missing, &err)) ||
-      getline(&k->oldline, &k->oldcap, f) <= 0) {
+  f = k->out ? fz_outdir_read(p->d, k->name, &missing, &err) : NULL;
+  if (!f || getline(&k->oldline, &k->oldcap, f) <= 0) {
     fprintf(stderr, "flexzoo: checkpoint of %s: %s\n", k->name,
             err.msg[0] ? err.msg : "cannot read it back");
-    return -1;
+    if (f)
+      fclose(f);
+    return -1; /* (the study ends; the checkpoint stays in place) */
   }
   k->oldf = f;
   fputs(k->header, fz_outfile_stream(k->out));
@@ -764,7 +790,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     ++k->nfields;
     sweep_summary_name(c, o, name, sizeof name);
     snprintf(k->name, sizeof k->name, "%s", name);
-    if (o->resume && load_old(&p, k, name, &resumed, &failed) < 0) {
+    if (o->resume && load_old(&p, k, name, &resumed, &failed, 1) < 0) {
       rc = -1;
       goto done;
     }
@@ -818,14 +844,12 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     pthread_mutex_lock(&p.mu);
     for (;;) {
       struct timespec ts;
+      if (o->stop && *o->stop && !p.quit)
+        p.quit = 1; /* finish what runs, hand out nothing more */
       all_done = (p.quit || p.cur >= p.nsinks) && p.inflight == 0 &&
                  !remote_busy(&p);
       if (p.ndone || all_done)
         break;
-      if (o->stop && *o->stop && !p.quit) {
-        p.quit = 1; /* finish what runs, hand out nothing more */
-        continue;
-      }
       clock_gettime(CLOCK_REALTIME, &ts);
       ts.tv_nsec += (p.ranks_active > 0 ? 500 : 20000) * 1000;
       if (ts.tv_nsec >= 1000000000L) {
@@ -849,6 +873,11 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     p.done = NULL;
     p.ndone = p.capdone = 0;
     pthread_mutex_unlock(&p.mu);
+    if (p.ranks_active > 0 && now_s() - last_serve >= 2e-4) {
+      serve(&p); /* (also while rows keep coming in) */
+      sweep_mpi_sent(0);
+      last_serve = now_s();
+    }
     for (size_t j = 0; j < nb; ++j) {
       sink *k = &p.sinks[batch[j].si];
       if (!batch[j].row) {
@@ -861,12 +890,12 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
       if (place(k, batch[j].li, batch[j].row) < 0) {
         free(batch[j].row);
         p.nomem = 1;
-      } else if (flush_sink(&p, k) < 0) {
+      } else if (rc == 0 && flush_sink(&p, k) < 0) {
         rc = -1;
       }
     }
     free(batch);
-    if (p.nomem && !p.quit) {
+    if ((p.nomem || rc < 0) && !p.quit) { /* no point in going on */
       pthread_mutex_lock(&p.mu);
       p.quit = 1;
       pthread_mutex_unlock(&p.mu);

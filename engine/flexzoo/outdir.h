@@ -69,6 +69,13 @@ const char *fz_outdir_previous_sha256(const fz_outdir *d);
 FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
                      fz_error *err);
 
+/**
+ * Record @p name, a file an earlier run wrote and this one keeps as it is
+ * (a resumed study's variant files), for the manifest: its rows, bytes and
+ * SHA-256, as if written again (never through a link).
+ */
+int fz_outdir_keep(fz_outdir *d, const char *name, long rows, fz_error *err);
+
 /** Release the lock and free (NULL is fine); files are left as they are. */
 void fz_outdir_close(fz_outdir *d);
 /** The path as given. */

@@ -32,7 +32,9 @@
 
 /* Temporaries open at once (a case's CSV and JSON, a script, the manifest,
  * two pictures of a figure). */
-#define MAX_TEMPS 16
+/* Files open at once: a study holds its summary's and, with
+ * output.variants, one per thread. */
+#define MAX_TEMPS 2048
 /* Subdirectories opened (plots). */
 #define MAX_SUBDIRS 4
 /* Longest name inside the directory ("plots/NAME.ext"). */
@@ -64,6 +66,9 @@ struct fz_outdir {
   subdir sub[MAX_SUBDIRS];
   int nsub;
   temp_slot temps[MAX_TEMPS];
+  volatile sig_atomic_t temps_hi; /* slots in use are below it */
+  size_t *rec_index; /* open addressing over rec by name: index + 1, 0 empty */
+  size_t rec_index_cap;
   record *rec;
   size_t nrec, caprec;
   char **prev; /* files of the previous manifest */
@@ -226,12 +231,52 @@ int fz_sha256_file(const char *path, char hex[65], fz_error *err) {
   return rc;
 }
 
+/* The record of @p name, NULL if none: a hash of the names, since a study
+ * with output.variants writes a million files. */
+static size_t name_hash(const char *s) {
+  size_t h = 1469598103934665603ULL;
+  for (; *s; ++s)
+    h = (h ^ (unsigned char)*s) * 1099511628211ULL;
+  return h;
+}
+
+static record *find_record(const fz_outdir *d, const char *name) {
+  if (!d->rec_index_cap)
+    return NULL;
+  for (size_t h = name_hash(name) & (d->rec_index_cap - 1);;
+       h = (h + 1) & (d->rec_index_cap - 1)) {
+    const size_t k = d->rec_index[h];
+    if (!k)
+      return NULL;
+    if (strcmp(d->rec[k - 1].name, name) == 0)
+      return &d->rec[k - 1];
+  }
+}
+
+static int index_record(fz_outdir *d, size_t i) {
+  if (2 * (d->nrec + 1) > d->rec_index_cap) { /* at most half full */
+    const size_t cap = d->rec_index_cap ? 2 * d->rec_index_cap : 64;
+    size_t *n = calloc(cap, sizeof *n);
+    if (!n)
+      return -1;
+    free(d->rec_index);
+    d->rec_index = n;
+    d->rec_index_cap = cap;
+    for (size_t j = 0; j < d->nrec; ++j)
+      if (j != i)
+        index_record(d, j);
+  }
+  for (size_t h = name_hash(d->rec[i].name) & (d->rec_index_cap - 1);;
+       h = (h + 1) & (d->rec_index_cap - 1))
+    if (!d->rec_index[h]) {
+      d->rec_index[h] = i + 1;
+      return 0;
+    }
+}
+
 static int record_file(fz_outdir *d, const char *name, long rows,
                        long long bytes, const char *sha) {
-  record *r = NULL;
-  for (size_t i = 0; i < d->nrec; ++i)
-    if (strcmp(d->rec[i].name, name) == 0)
-      r = &d->rec[i]; /* written twice in one run: the last one counts */
+  record *r = find_record(d, name); /* written twice: the last one counts */
   if (!r) {
     if (d->nrec == d->caprec) {
       const size_t cap = d->caprec ? 2 * d->caprec : 32;
@@ -241,7 +286,11 @@ static int record_file(fz_outdir *d, const char *name, long rows,
       d->rec = n;
       d->caprec = cap;
     }
-    r = &d->rec[d->nrec++];
+    r = &d->rec[d->nrec];
+    snprintf(r->name, sizeof r->name, "%s", name);
+    if (index_record(d, d->nrec) < 0)
+      return -1;
+    ++d->nrec;
   }
   snprintf(r->name, sizeof r->name, "%s", name);
   r->rows = rows;
@@ -447,6 +496,7 @@ void fz_outdir_close(fz_outdir *d) {
   free(d->prev);
   free(d->stale);
   free(d->rec);
+  free(d->rec_index);
   free(d->path);
   free(d);
 }
@@ -458,7 +508,7 @@ const char *fz_outdir_path(const fz_outdir *d) {
 void fz_outdir_abort_temporaries(fz_outdir *d) {
   if (!d)
     return;
-  for (int i = 0; i < MAX_TEMPS; ++i)
+  for (int i = 0; i < d->temps_hi && i < MAX_TEMPS; ++i)
     if (d->temps[i].active)
       unlinkat(d->temps[i].dirfd, d->temps[i].name, 0);
   for (int i = 0; i < d->nsub; ++i)
@@ -473,6 +523,8 @@ static int take_slot(fz_outdir *d, int dirfd, const char *name) {
     if (!d->temps[i].active) {
       d->temps[i].dirfd = dirfd;
       snprintf(d->temps[i].name, sizeof d->temps[i].name, "%s", name);
+      if (i >= d->temps_hi)
+        d->temps_hi = i + 1;
       d->temps[i].active = 1; /* last: the handler reads the rest first */
       return i;
     }
@@ -641,7 +693,7 @@ int fz_outdir_scratch_expect(fz_outdir *d, const char *sub,
 
 /* The temporary slot of @p name in directory @p dirfd, released. */
 static void release_named(fz_outdir *d, int dirfd, const char *name) {
-  for (int i = 0; i < MAX_TEMPS; ++i)
+  for (int i = 0; i < d->temps_hi; ++i)
     if (d->temps[i].active && d->temps[i].dirfd == dirfd &&
         strcmp(d->temps[i].name, name) == 0)
       d->temps[i].active = 0;
@@ -704,10 +756,7 @@ int fz_outdir_remove(fz_outdir *d, const char *name, fz_error *err) {
 /* ----------------------------------------------------------- manifest --- */
 
 static int written(const fz_outdir *d, const char *name) {
-  for (size_t i = 0; i < d->nrec; ++i)
-    if (strcmp(d->rec[i].name, name) == 0)
-      return 1;
-  return 0;
+  return find_record(d, name) != NULL;
 }
 
 size_t fz_outdir_stale_count(const fz_outdir *d) {
@@ -854,4 +903,36 @@ FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
     close(fd);
   }
   return f;
+}
+
+int fz_outdir_keep(fz_outdir *d, const char *name, long rows, fz_error *err) {
+  const char *slash = strchr(name, '/');
+  char sha[65];
+  long long bytes = 0;
+  int dirfd, fd, rc;
+  if (!safe_name(name))
+    return fz_error_set(err, -1, "%s/%s: not a file name of an output "
+                                 "directory",
+                        d->path, name);
+  if (slash) {
+    char sub[NAME_LEN];
+    memcpy(sub, name, (size_t)(slash - name));
+    sub[slash - name] = '\0';
+    if ((dirfd = fz_outdir_fd(d, sub, err)) < 0)
+      return -1;
+  } else {
+    dirfd = d->fd;
+  }
+  fd = openat(dirfd, slash ? slash + 1 : name,
+              O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    return fz_error_set(err, -1, "cannot keep %s/%s: %s", d->path, name,
+                        describe_open_error(dirfd, slash ? slash + 1 : name,
+                                            errno));
+  rc = sha256_fd(fd, sha, &bytes);
+  close(fd);
+  if (rc != 0 || record_file(d, name, rows, bytes, sha) < 0)
+    return fz_error_set(err, -1, "cannot keep %s/%s: %s", d->path, name,
+                        strerror(errno ? errno : EIO));
+  return 0;
 }

@@ -623,8 +623,14 @@ char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
   if (res && res->accuracy.done)
     put_num(&l, fmax(res->accuracy.torque_rel, res->accuracy.position_rel));
   put(&l, ",", 1);
-  if (message)
-    put_field(&l, message);
+  if (message) { /* one line a row, whatever the message holds */
+    char *m = strdup(message);
+    for (char *q = m; q && *q; ++q)
+      if (*q == '\n' || *q == '\r')
+        *q = ' ';
+    put_field(&l, m ? m : "");
+    free(m);
+  }
   put(&l, "\n", 1);
   if (l.oom) {
     free(l.s);

@@ -1115,6 +1115,16 @@ static int cmp_point(const void *a, const void *b) {
                               : 0;
 }
 
+/* Text as it may stand in a gnuplot string: a summary read back (merge
+ * reads files anyone may have written) must not carry a quote, a
+ * backslash or a backquote (command substitution) into the script. */
+static void gp_safe(char *s) {
+  for (; *s; ++s)
+    if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') ||
+          (*s >= '0' && *s <= '9') || strchr(" ._+-=@[]()/", *s)))
+      *s = '_';
+}
+
 int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
                          fz_error *err) {
   char *line = NULL, *hdr = NULL, *f[SWEEP_MAX_FIELDS], *hf[SWEEP_MAX_FIELDS];
@@ -1136,7 +1146,9 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
   }
   cap = 0;
   nh = split_csv(hdr, hf, SWEEP_MAX_FIELDS);
-  for (size_t k = 2; k < nh && !strchr(hf[k], '@') &&
+  for (size_t k = 0; k < nh; ++k)
+    gp_safe(hf[k]);
+  for (size_t k = 2; k < nh && naxes < FZ_SWEEP_MAX_AXES && !strchr(hf[k], '@') &&
                      strncmp(hf[k], "allowable_", 10) != 0 &&
                      strcmp(hf[k], "control_points") != 0;
        ++k)
@@ -1169,7 +1181,8 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
           more_groups = 1;
           continue;
         }
-        snprintf(groups[ngroups++], sizeof groups[0], "%s", f[3]);
+        snprintf(groups[ngroups], sizeof groups[0], "%s", f[3]);
+        gp_safe(groups[ngroups++]);
       }
     }
     if (!(npts % 256)) {

@@ -1791,7 +1791,12 @@ static int load_axis(ctx *c, const node *k, const node *v, int mode,
                       "steps gives %.6g",
                       ax->path, ax->path, ax->from, ax->to, nv, raw);
       }
-      if (check_value(c, t, ax, text, 1, k->mark, base) < 0)
+      /* (an end's error at that end; a value between them at the key) */
+      if (check_value(c, t, ax, text, 1,
+                      i == 0        ? from->mark
+                      : i + 1 == nv ? to->mark
+                                    : k->mark,
+                      base) < 0)
         return -1;
     }
   }
