@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -43,8 +44,9 @@ static const char usage_text[] =
     "  --plugin-dir DIR     search DIR for plugins first (repeatable)\n"
     "  --allow-insecure-plugins  load plugins from files or directories\n"
     "                       anyone may write (refused by default)\n"
-    "  -j, --jobs N         solve a study's variants in N threads (default:\n"
-    "                       the online CPUs; under mpirun, per rank)\n"
+    "  -j, --jobs N         solve the cases and a study's variants in N\n"
+    "                       threads (default: the online CPUs; under mpirun,\n"
+    "                       per rank)\n"
     "  --shard K/N          solve only variants K, K+N, K+2N, ... (0 <= K < N),\n"
     "                       into DIR/CASE/summary.K-of-N.csv (job arrays)\n"
     "  --resume             keep the complete rows of an interrupted study's\n"
@@ -557,8 +559,9 @@ static int stream_shape(const fz_shape_row *row, void *ctx) {
   return rc;
 }
 
-/* Open the case's files and write their headers; 0 or -1 (printed). */
-static int case_begin(case_out *o) {
+/* Open the case's files and write their headers; 0 or -1 (printed to
+ * @p msg). */
+static int case_begin(case_out *o, FILE *msg) {
   fz_error err = {0};
   char file[FZ_NAME_MAX + 16];
   if (o->c->output.formats & FZ_FMT_CSV) {
@@ -586,11 +589,11 @@ static int case_begin(case_out *o) {
   o->res->row_ctx = o;
   return 0;
 io:
-  fprintf(stderr, "flexzoo: writing %s/%s: %s\n", fz_outdir_path(o->d), file,
+  fprintf(msg, "flexzoo: writing %s/%s: %s\n", fz_outdir_path(o->d), file,
           strerror(errno));
   goto drop;
 fail:
-  fprintf(stderr, "flexzoo: %s\n", err.msg);
+  fprintf(msg, "flexzoo: %s\n", err.msg);
 drop:
   fz_outfile_abort(o->csv);
   fz_outfile_abort(o->json);
@@ -686,6 +689,257 @@ static int ranks_wait;
 static int online_cpus(void) {
   const long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n >= 1 ? (int)(n < 1024 ? n : 1024) : 1;
+}
+
+/* ------------------------------------------------- the single cases --- */
+
+/* One single case, solved by a worker thread and committed by the main
+ * thread in case order. */
+typedef struct plain_job {
+  case_out co;
+  int skip;      /* a swept case, or a shard other than the first */
+  int ok;        /* built, begun and solved */
+  int begun;     /* its files are open */
+  int done;      /* the worker is through with it */
+  char *msg;     /* what it has to say (stderr), printed when committed */
+  size_t msglen;
+} plain_job;
+
+typedef struct plain_run {
+  const fz_scenario *s;
+  fz_registry *r;
+  fz_outdir *d;
+  const options *o;
+  built_cases *b;
+  fz_plot_geometry *geo;
+  fz_process_times proc;
+  int progress;
+  plain_job *jobs;
+  pthread_mutex_t mu, io;
+  pthread_cond_t cv;
+  int next, committed, stop, window;
+} plain_run;
+
+/* Build, open the files of and solve case @p i; everything it would print
+ * goes into the job's message. */
+static void plain_solve(plain_run *pr, int i) {
+  const fz_case *c = &pr->s->cases[i];
+  fz_run_result *res = &pr->b->res[i];
+  plain_job *j = &pr->jobs[i];
+  const options *o = pr->o;
+  FILE *m = open_memstream(&j->msg, &j->msglen);
+  fz_error err = {0};
+  int solved = 0;
+  if (!m)
+    m = stderr;
+  j->co.d = pr->d;
+  j->co.c = c;
+  j->co.res = res;
+  if (pr->progress)
+    fprintf(m, "flexzoo: %s (%s) ...", c->name, c->plugin);
+  if (!pr->b->models[i])
+    pr->b->models[i] = fz_case_build(c, pr->r, o->args[0], res, &err);
+  if (pr->b->models[i])
+    res->process = pr->proc;
+  if (!pr->b->models[i]) {
+    fprintf(m, "%s%s\n", pr->progress ? "\n" : "", err.msg);
+  } else {
+    int begun;
+    pthread_mutex_lock(&pr->io);
+    begun = case_begin(&j->co, m) == 0;
+    pthread_mutex_unlock(&pr->io);
+    j->begun = begun;
+    if (begun)
+      solved = fz_case_solve(c, pr->b->models[i], o->args[0], res, &err) == 0;
+    if (begun && !solved) {
+      if (pr->progress)
+        fputc('\n', m);
+      if (j->co.status == FZ_WRITE_NOT_COMPUTED)
+        fprintf(m,
+                "flexzoo: writing %s/%s.%s: a requested quantity was not "
+                "computed\n",
+                o->outdir, c->name, j->co.failed);
+      else if (j->co.status)
+        fprintf(m, "flexzoo: writing %s/%s.%s: %s\n", o->outdir, c->name,
+                j->co.failed, strerror(j->co.err_no));
+      else
+        fprintf(m, "%s\n", err.msg);
+    } else if (solved && pr->progress) {
+      fprintf(m, " %zu rows, %.3g s CPU", res->nsamples,
+              res->time_build + res->time_solve);
+      if (c->material.yield_strength > 0.0 && res->load_path &&
+          isfinite(res->allowable_load_factor))
+        fprintf(m, ", allowable load factor %.6g (%.4g MPa)",
+                res->allowable_load_factor,
+                c->material.yield_strength / c->material.safety_factor);
+      else if (c->material.yield_strength > 0.0 &&
+               isfinite(res->allowable_deg))
+        fprintf(m, ", allowable rotation %.6g deg (%.4g MPa)",
+                res->allowable_deg,
+                c->material.yield_strength / c->material.safety_factor);
+      else if (c->material.yield_strength > 0.0)
+        fprintf(m, ", below the allowable %.4g MPa (at most %.3g of it)",
+                c->material.yield_strength / c->material.safety_factor,
+                res->stress_ratio_max);
+      fputc('\n', m);
+    }
+    /* The critical points met: where the path stopped, or those an
+     * arc-length walk passed. */
+    for (int k = 0; solved && k < res->stats.ncritical; ++k) {
+      const double at = res->stats.critical[k].parameter;
+      const char *kind = res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
+                             ? "limit point"
+                             : "bifurcation (buckling)";
+      const char *then =
+          res->stats.passed_critical
+              ? (res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
+                     ? "passed by arc length"
+                     : "the path stays on its branch")
+              : "the path stops there";
+      if (res->load_path)
+        fprintf(m,
+                "flexzoo: case '%s': %s at load factor %.10g (theta = "
+                "%.6g deg): %s\n",
+                c->name, kind, at,
+                res->stats.critical[k].theta * (180.0 / M_PI), then);
+      else
+        fprintf(m, "flexzoo: case '%s': %s at theta = %.10g deg: %s\n",
+                c->name, kind, at * (180.0 / M_PI), then);
+    }
+    if (solved && !o->quiet)
+      for (int k = 0; k < res->nwarnings; ++k)
+        fprintf(m, "flexzoo: warning: case '%s': %s\n", c->name,
+                res->warnings[k]);
+    /* Done with the model: its memory goes before the commit. */
+    if (pr->geo)
+      model_geometry(pr->b->models[i], &pr->geo[i]);
+  }
+  fz_model_free(pr->b->models[i]);
+  pr->b->models[i] = NULL;
+  j->ok = solved;
+  if (m != stderr)
+    fclose(m);
+}
+
+static void *plain_worker(void *arg) {
+  plain_run *pr = arg;
+  sigset_t all;
+  sigfillset(&all); /* the main thread takes the signals */
+  pthread_sigmask(SIG_BLOCK, &all, NULL);
+  for (;;) {
+    int i;
+    pthread_mutex_lock(&pr->mu);
+    /* Not too far ahead of the commits: open files and memory bounded. */
+    while (!pr->stop && pr->next < pr->s->ncases &&
+           pr->next >= pr->committed + pr->window)
+      pthread_cond_wait(&pr->cv, &pr->mu);
+    if (pr->stop || pr->next >= pr->s->ncases) {
+      pthread_mutex_unlock(&pr->mu);
+      return NULL;
+    }
+    i = pr->next++;
+    pthread_mutex_unlock(&pr->mu);
+    if (!pr->jobs[i].skip)
+      plain_solve(pr, i);
+    pthread_mutex_lock(&pr->mu);
+    pr->jobs[i].done = 1;
+    pthread_cond_broadcast(&pr->cv);
+    pthread_mutex_unlock(&pr->mu);
+  }
+}
+
+/* Solve the single cases of the scenario (a shard other than the first has
+ * none); stops at the first that fails, as a serial run would. */
+static int plain_cases(plain_run *pr, fz_manifest_info *info, int *any_plots) {
+  const int n = pr->s->ncases;
+  const int nt = pr->o->jobs > 0 ? pr->o->jobs : online_cpus();
+  pthread_t *tids;
+  int started = 0, rc = EXIT_OK, todo = 0;
+  pr->jobs = calloc((size_t)n, sizeof *pr->jobs);
+  tids = calloc((size_t)nt, sizeof *tids);
+  if (!pr->jobs || !tids) {
+    fprintf(stderr, "flexzoo: out of memory\n");
+    free(pr->jobs);
+    free(tids);
+    return EXIT_FAIL;
+  }
+  for (int i = 0; i < n; ++i) {
+    /* A study's variants run after the single cases, all in one queue; a
+     * shard other than the first solves only variants. */
+    pr->jobs[i].skip = pr->s->cases[i].sweep || pr->o->shard_k > 0;
+    if (pr->jobs[i].skip) {
+      fz_model_free(pr->b->models[i]);
+      pr->b->models[i] = NULL;
+    } else {
+      ++todo;
+    }
+  }
+  pthread_mutex_init(&pr->mu, NULL);
+  pthread_mutex_init(&pr->io, NULL);
+  pthread_cond_init(&pr->cv, NULL);
+  pr->window = 2 * nt;
+  for (int t = 0; todo && t < nt && t < todo; ++t)
+    if (pthread_create(&tids[t], NULL, plain_worker, pr) == 0)
+      ++started;
+  if (todo && !started) {
+    fprintf(stderr, "flexzoo: cannot start a thread\n");
+    rc = EXIT_FAIL;
+  }
+  for (int i = 0; i < n && rc == EXIT_OK && started; ++i) {
+    plain_job *j = &pr->jobs[i];
+    const fz_case *c = &pr->s->cases[i];
+    int ok;
+    pthread_mutex_lock(&pr->mu);
+    while (!j->done)
+      pthread_cond_wait(&pr->cv, &pr->mu);
+    pthread_mutex_unlock(&pr->mu);
+    if (j->skip)
+      goto next;
+    if (j->msg)
+      fwrite(j->msg, 1, j->msglen, stderr);
+    ok = j->ok;
+    hold_signals(1);
+    pthread_mutex_lock(&pr->io);
+    if (j->begun && case_end(&j->co, ok) < 0)
+      ok = 0;
+    j->begun = 0;
+    if (!ok) {
+      rc = EXIT_FAIL;
+      remove_case_files(pr->d, c);
+      if (info->nfailed < (int)(sizeof info->failed / sizeof info->failed[0]))
+        info->failed[info->nfailed++] = c->name;
+    }
+    *any_plots |= ok && c->output.plots;
+    write_manifest(pr->d, info, 0);
+    pthread_mutex_unlock(&pr->io);
+    hold_signals(0);
+  next:
+    fz_run_result_clear(&pr->b->res[i]);
+    pthread_mutex_lock(&pr->mu);
+    pr->committed = i + 1;
+    pthread_cond_broadcast(&pr->cv);
+    pthread_mutex_unlock(&pr->mu);
+  }
+  /* A failure stops the run: what the workers have in hand is dropped. */
+  pthread_mutex_lock(&pr->mu);
+  pr->stop = 1;
+  pthread_cond_broadcast(&pr->cv);
+  pthread_mutex_unlock(&pr->mu);
+  for (int t = 0; t < started; ++t)
+    pthread_join(tids[t], NULL);
+  for (int i = 0; i < n; ++i) {
+    if (pr->jobs[i].begun)
+      case_end(&pr->jobs[i].co, 0);
+    fz_model_free(pr->b->models[i]);
+    pr->b->models[i] = NULL;
+    free(pr->jobs[i].msg);
+  }
+  pthread_mutex_destroy(&pr->mu);
+  pthread_mutex_destroy(&pr->io);
+  pthread_cond_destroy(&pr->cv);
+  free(pr->jobs);
+  free(tids);
+  return rc;
 }
 
 static int cmd_run(const options *o) {
@@ -821,114 +1075,21 @@ static int cmd_run(const options *o) {
   proc.start_wall = program_start;
   proc.startup_wall = clock_s(CLOCK_MONOTONIC) - program_start;
   proc.startup_cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID);
-  for (int i = 0; i < s->ncases && rc == EXIT_OK; ++i) {
-    const fz_case *c = &s->cases[i];
-    fz_run_result *res = &b.res[i];
-    fz_error err = {0};
-    /* A study's variants run after the single cases, all in one queue; a
-     * shard other than the first solves only variants. */
-    if (c->sweep || o->shard_k > 0) {
-      fz_model_free(b.models[i]);
-      b.models[i] = NULL;
-      continue;
-    }
-    if (progress)
-      fprintf(stderr, "flexzoo: %s (%s) ...", c->name, c->plugin);
-    case_out co;
-    int solved;
-    memset(&co, 0, sizeof co);
-    co.d = d;
-    co.c = c;
-    co.res = res;
-    if (!b.models[i])
-      b.models[i] = fz_case_build(c, r, o->args[0], res, &err);
-    if (b.models[i])
-      res->process = proc;
-    if (!b.models[i]) {
-      fprintf(stderr, "%s%s\n", progress ? "\n" : "", err.msg);
-      rc = EXIT_FAIL;
-    } else if (case_begin(&co) < 0) {
-      rc = EXIT_FAIL;
-    } else {
-      solved = fz_case_solve(c, b.models[i], o->args[0], res, &err) == 0;
-      if (!solved) {
-        if (progress)
-          fputc('\n', stderr);
-        if (co.status == FZ_WRITE_NOT_COMPUTED)
-          fprintf(stderr,
-                  "flexzoo: writing %s/%s.%s: a requested quantity was not "
-                  "computed\n",
-                  o->outdir, c->name, co.failed);
-        else if (co.status)
-          fprintf(stderr, "flexzoo: writing %s/%s.%s: %s\n", o->outdir, c->name,
-                  co.failed, strerror(co.err_no));
-        else
-          fprintf(stderr, "%s\n", err.msg);
-      } else if (progress) {
-        fprintf(stderr, " %zu rows, %.3g s CPU", res->nsamples,
-                res->time_build + res->time_solve);
-        if (c->material.yield_strength > 0.0 && res->load_path &&
-            isfinite(res->allowable_load_factor))
-          fprintf(stderr, ", allowable load factor %.6g (%.4g MPa)",
-                  res->allowable_load_factor,
-                  c->material.yield_strength / c->material.safety_factor);
-        else if (c->material.yield_strength > 0.0 &&
-                 isfinite(res->allowable_deg))
-          fprintf(stderr, ", allowable rotation %.6g deg (%.4g MPa)",
-                  res->allowable_deg,
-                  c->material.yield_strength / c->material.safety_factor);
-        else if (c->material.yield_strength > 0.0)
-          fprintf(stderr, ", below the allowable %.4g MPa (at most %.3g of it)",
-                  c->material.yield_strength / c->material.safety_factor,
-                  res->stress_ratio_max);
-        fputc('\n', stderr);
-      }
-      /* The critical points met: where the path stopped, or those an
-       * arc-length walk passed. */
-      for (int k = 0; solved && k < res->stats.ncritical; ++k) {
-        const double at = res->stats.critical[k].parameter;
-        const char *kind = res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
-                               ? "limit point"
-                               : "bifurcation (buckling)";
-        const char *then =
-            res->stats.passed_critical
-                ? (res->stats.critical[k].kind == FZ_CRITICAL_LIMIT
-                       ? "passed by arc length"
-                       : "the path stays on its branch")
-                : "the path stops there";
-        if (res->load_path)
-          fprintf(stderr,
-                  "flexzoo: case '%s': %s at load factor %.10g (theta = "
-                  "%.6g deg): %s\n",
-                  c->name, kind, at,
-                  res->stats.critical[k].theta * (180.0 / M_PI), then);
-        else
-          fprintf(stderr, "flexzoo: case '%s': %s at theta = %.10g deg: %s\n",
-                  c->name, kind, at * (180.0 / M_PI), then);
-      }
-      if (solved && !o->quiet)
-        for (int k = 0; k < res->nwarnings; ++k)
-          fprintf(stderr, "flexzoo: warning: case '%s': %s\n", c->name,
-                  res->warnings[k]);
-      hold_signals(1);
-      if (case_end(&co, solved) < 0)
-        rc = EXIT_FAIL;
-      any_plots |= solved && c->output.plots;
-    }
-    hold_signals(1); /* (held already when the case's files were renamed) */
-    if (rc != EXIT_OK) {
-      remove_case_files(d, c);
-      if (info.nfailed < (int)(sizeof info.failed / sizeof info.failed[0]))
-        info.failed[info.nfailed++] = c->name;
-    }
-    write_manifest(d, &info, 0);
-    hold_signals(0);
-    /* Done with this case: its memory goes before the next one runs. */
-    if (b.models[i] && geo)
-      model_geometry(b.models[i], &geo[i]);
-    fz_model_free(b.models[i]);
-    b.models[i] = NULL;
-    fz_run_result_clear(res);
+  /* The single cases: solved in -j threads, committed here in case order
+   * (messages printed, files renamed into place, manifest written), so
+   * that the files and the messages do not depend on the threads. */
+  if (rc == EXIT_OK) {
+    plain_run pr;
+    memset(&pr, 0, sizeof pr);
+    pr.s = s;
+    pr.r = r;
+    pr.d = d;
+    pr.o = o;
+    pr.b = &b;
+    pr.geo = geo;
+    pr.proc = proc;
+    pr.progress = progress;
+    rc = plain_cases(&pr, &info, &any_plots);
   }
   built_free(&b);
   if (rc == EXIT_OK && nswept) {
