@@ -178,6 +178,29 @@ else
   ok $? "the study's figure is drawn (SVG and PNG)"
 fi
 
+# Single cases in threads: committed in scenario order, the same files and
+# messages as one thread's.
+cat >"$tmp/plain.yaml" <<'EOS'
+flexzoo: 1
+defaults:
+  output: {every: 5, quantities: [torque, stiffness, icr_distance], plots: false}
+cases:
+  - {name: leaf, hinge: {plugin: leaf}}
+  - {name: circular, hinge: {plugin: circular}, discretization: {control_points: 6}}
+  - {name: two, hinge: {plugin: two-flexure-cross}}
+  - {name: solid, hinge: {plugin: solid-cross}, discretization: {control_points: 9}}
+  - {name: ellipse, hinge: {plugin: elliptical}, drive: {to: 30}}
+EOS
+fz p1 run -j 1 -o "$tmp/p1" "$tmp/plain.yaml"
+r1=$rc
+fz p2 run -j 2 -o "$tmp/p2" "$tmp/plain.yaml"
+same=0
+for f in leaf circular two solid ellipse; do
+  cmp -s "$tmp/p1/$f.csv" "$tmp/p2/$f.csv" || same=1
+done
+[ $r1 -eq 0 ] && [ $rc -eq 0 ] && [ $same -eq 0 ] && cmp -s "$tmp/p1.err" "$tmp/p2.err"
+ok $? "five single cases with -j 2: the same CSVs and messages as with -j 1"
+
 # Usage errors.
 fz j0 run -j 0 -o "$tmp/u" "$tmp/s.yaml"
 [ $rc -eq 2 ] && grep -q '\-j takes a number of threads' "$tmp/j0.err"
