@@ -1124,7 +1124,11 @@ static int cmd_run(const options *o) {
       if (!c->sweep || !c->output.plots)
         continue;
       sweep_summary_name(c, &so, summary, sizeof summary);
-      w = fz_plot_sweep_script(d, c->name, summary, &err);
+      {
+        const fz_plugin_entry *pe = fz_registry_find(r, c->plugin);
+        w = fz_plot_sweep_script(d, c->name, summary, pe ? pe->type : NULL,
+                                 &err);
+      }
       snprintf(stem, sizeof stem, "%s-sweep", c->name);
       if (w < 0 || (w > 0 && gnuplot[0] &&
                     fz_plot_render_script(d, gnuplot, stem, &signal_child,

@@ -220,7 +220,8 @@ int sweep_merge(const char *dir, int quiet) {
       const char *env = getenv("FLEXZOO_GNUPLOT");
       const char *gnuplot = env && *env ? env : FZ_GNUPLOT;
       snprintf(summary, sizeof summary, "%s/summary.csv", e->d_name);
-      if (fz_plot_sweep_script(d, e->d_name, summary, &err) > 0 &&
+      /* (no scenario here: a hinge parameter's axis has no unit) */
+      if (fz_plot_sweep_script(d, e->d_name, summary, NULL, &err) > 0 &&
           gnuplot[0]) {
         char stem[FZ_NAME_MAX + 8];
         snprintf(stem, sizeof stem, "%s-sweep", e->d_name);

@@ -105,11 +105,12 @@ int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
  * second (the other parameters at their first value); written as
  * `DIR/plots/NAME-sweep.gp` with the data inside, so that it is drawn the
  * same from a merged summary. Metrics constant over the study are named in
- * the title instead of drawn. Returns 1 (written), 0 (nothing to draw: no
+ * the title instead of drawn. @p type (NULL: not known) gives the units
+ * of varied hinge parameters; the schema's keys have theirs. Returns 1 (written), 0 (nothing to draw: no
  * numeric first parameter, or fewer than two ok variants) or < 0.
  */
 int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
-                         fz_error *err);
+                         const fz_hinge_type *type, fz_error *err);
 
 #ifdef __cplusplus
 }

@@ -1125,8 +1125,45 @@ static void gp_safe(char *s) {
       *s = '_';
 }
 
+/* The unit of a varied key, for the axis: the schema's, or the plugin's
+ * for its parameters ("" when not known). */
+static const char *key_unit(const char *path, const fz_hinge_type *type) {
+  static const struct {
+    const char *key, *unit;
+  } units[] = {{"material.E", "MPa"},
+               {"material.density", "t/mm^3"},
+               {"material.yield_strength", "MPa"},
+               {"section.depth", "mm"},
+               {"drive.from", "deg"},
+               {"drive.to", "deg"},
+               {"drive.duration", "s"},
+               {"solver.max_step", "deg"},
+               {"solver.time_step", "s"},
+               {"body2.width", "mm"},
+               {"body2.height", "mm"},
+               {"body2.mass", "t"},
+               {"body2.inertia", "t mm^2"},
+               {"output.every", "deg"}};
+  const char *dot = strrchr(path, '.');
+  if (strncmp(path, "hinge.params.", 13) == 0) {
+    for (size_t i = 0; type && i < type->nparams; ++i)
+      if (strcmp(type->params[i].name, path + 13) == 0 && type->params[i].unit)
+        return type->params[i].unit;
+    return "";
+  }
+  if (strncmp(path, "loads[", 6) == 0 && dot)
+    return strcmp(dot, ".moment") == 0           ? "N mm"
+           : strncmp(dot, ".force", 6) == 0      ? "N"
+           : strncmp(dot, ".at", 3) == 0         ? "mm"
+                                                 : "";
+  for (size_t i = 0; i < sizeof units / sizeof units[0]; ++i)
+    if (strcmp(units[i].key, path) == 0)
+      return units[i].unit;
+  return "";
+}
+
 int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
-                         fz_error *err) {
+                         const fz_hinge_type *type, fz_error *err) {
   char *line = NULL, *hdr = NULL, *f[SWEEP_MAX_FIELDS], *hf[SWEEP_MAX_FIELDS];
   char groups[SWEEP_PLOT_CURVES][48], first[FZ_SWEEP_MAX_AXES][48];
   char stem[FZ_NAME_MAX + 16], file[FZ_NAME_MAX + 32];
@@ -1300,12 +1337,27 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
                         : "");
     {
       int firstpanel = 1;
+      char group_label[SWEEP_PLOT_CURVES][96];
+      for (size_t g = 0; g < ngroups; ++g) { /* "5 mm": with the unit */
+        char unit[48];
+        snprintf(unit, sizeof unit, "%s", naxes > 1 ? key_unit(hf[3], type) : "");
+        gp_safe(unit);
+        snprintf(group_label[g], sizeof group_label[g], "%.47s%s%.40s", groups[g],
+                 unit[0] ? " " : "", unit);
+      }
       for (size_t j = 0; j < nmetric; ++j) {
         if (constant[j] || copy_of[j] >= 0)
           continue;
-        fprintf(o, "set title \"%s\" noenhanced\nset xlabel \"%s\" "
-                   "noenhanced\n",
-                hf[metric[j]], hf[2]);
+        {
+          char unit[48];
+          snprintf(unit, sizeof unit, "%s", key_unit(hf[2], type));
+          gp_safe(unit);
+          fprintf(o,
+                  "set title \"%s\" noenhanced\nset xlabel \"%s%s%s%s\" "
+                  "noenhanced\n",
+                  hf[metric[j]], hf[2], unit[0] ? " (" : "", unit,
+                  unit[0] ? ")" : "");
+        }
         if (firstpanel && naxes > 1)
           fputs("set key top left box opaque noenhanced font \",9\"\n", o);
         else
@@ -1316,7 +1368,7 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
                   "%s $g%d using 1:%zu with linespoints lt %d title \"%s%s%s\"",
                   g ? ", \\\n    " : " ", g + 1, j + 2, g + 1,
                   naxes > 1 ? hf[3] : "", naxes > 1 ? " = " : "",
-                  naxes > 1 ? groups[g] : "");
+                  naxes > 1 ? group_label[g] : "");
         fputc('\n', o);
         firstpanel = 0;
       }
