@@ -404,6 +404,7 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
   double t0, w0;
 
   memset(res, 0, sizeof *res);
+  res->body2_mass = res->body2_inertia = NAN;
   if (!pe) {
     char list[512] = "";
     for (size_t j = 0; j < fz_registry_count(reg); ++j) {
@@ -451,6 +452,8 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
     return NULL;
   }
   res->ndof = fz_model_ndof(m);
+  if (fz_model_body2_mass(m, &res->body2_mass, &res->body2_inertia) < 0)
+    res->body2_mass = res->body2_inertia = NAN; /* (no mass matrix) */
   res->nsplines = fz_model_spline_count(m) < 16 ? fz_model_spline_count(m) : 16;
   for (int i = 0; i < res->nsplines; ++i) {
     const char *l = fz_model_spline_label(m, i);

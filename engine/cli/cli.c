@@ -63,6 +63,7 @@ static const char usage_text[] =
 /* When main() started (CLOCK_MONOTONIC, s), for the fixed costs in
  * CASE.json; set once, before anything else runs. */
 static double program_start;
+static time_t program_start_utc; /* the same, in UTC, for CASE.json */
 
 /* CLOCK_MONOTONIC and the process's CPU clock, s. */
 static double clock_s(clockid_t id) {
@@ -1072,7 +1073,11 @@ static int cmd_run(const options *o) {
   if (write_manifest(d, &info, 0) < 0)
     rc = EXIT_FAIL;
   /* The fixed costs: everything before the first solve. */
+  memset(&proc, 0, sizeof proc);
   proc.start_wall = program_start;
+  proc.scenario_path = o->args[0];
+  proc.scenario_sha256 = info.scenario_sha256;
+  proc.start_utc = (long long)program_start_utc;
   proc.startup_wall = clock_s(CLOCK_MONOTONIC) - program_start;
   proc.startup_cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID);
   /* The single cases: solved in -j threads, committed here in case order
@@ -1217,6 +1222,7 @@ int main(int argc, char **argv) {
   options o;
   int rc;
   program_start = clock_s(CLOCK_MONOTONIC);
+  program_start_utc = time(NULL);
   sweep_mpi_init(&argc, &argv);
   rc = parse_args(argc, argv, &o);
   if (rc != 0) {

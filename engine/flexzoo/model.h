@@ -83,6 +83,9 @@ void fz_model_frame_origin(const fz_model *m, const double *q, double o[2]);
  */
 int fz_model_set_mass(fz_model *m, double density, const fz_body2 *body2,
                       fz_error *err);
+/** Body 2's mass (t) and inertia about its frame origin (t mm^2) as
+ * fz_model_set_mass() took them; -1 before it was called. */
+int fz_model_body2_mass(const fz_model *m, double *mass, double *inertia);
 /** Kinetic energy 1/2 v^T M v of velocities v (length ndof), N mm. */
 double fz_model_kinetic_energy(const fz_model *m, const double *v);
 

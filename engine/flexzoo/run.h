@@ -56,6 +56,10 @@ typedef struct fz_process_times {
                             scenario, model checks */
   double startup_cpu;  /**< s CPU of the process by then, loading the
                             program and its libraries included */
+  /* Provenance, for CASE.json (NULL / 0: not said, written as null). */
+  const char *scenario_path;   /**< the scenario as given */
+  const char *scenario_sha256; /**< its digest, 64 hex digits */
+  long long start_utc;         /**< the run's start, s since the epoch */
 } fz_process_times;
 
 /** The discretisation error (DESIGN.md 6.3): estimated, and for an
@@ -100,7 +104,10 @@ typedef struct fz_run_result {
   size_t omitted;            /**< dynamic: output points at zero drive rate
                                   (no invariants there), left out */
   double energy[3];          /**< dynamic: drive work, elastic, kinetic, N mm */
-  fz_process_times process;  /**< the program's fixed costs (its business) */
+  fz_process_times process;  /**< the program's fixed costs and provenance
+                                  (its business) */
+  double body2_mass, body2_inertia; /**< t, t mm^2 as the mass matrix took
+                                         them (NaN: no mass matrix) */
   /** When set (after fz_case_build, before fz_case_solve), every row goes
    * to it as it is computed and none is kept in samples (nsamples still
    * counts them): a run's memory does not grow with its rows. */

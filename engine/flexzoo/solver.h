@@ -72,6 +72,9 @@ typedef struct fz_solver_stats {
   long iterations;      /**< Newton iterations in all */
   long factorizations;  /**< KKT factorisations */
   double max_residual;  /**< largest scaled residual at convergence */
+  double max_update;   /**< dynamic: the largest last Newton update of a
+                            converged time step (its residual is not
+                            evaluated) */
   double time_assembly; /**< s (wall clock) in assembly */
   double time_linear;   /**< s (wall clock) in factorisation and solves */
   double time_derivs;   /**< s (wall clock) in path derivatives */
@@ -141,6 +144,11 @@ int fz_static_run_events(fz_model *m, const fz_solver_options *opt,
                          const fz_drive *drive, double every_deg, int order,
                          fz_path_fn fn, void *ctx, fz_path_event *ev,
                          fz_solver_stats *stats, fz_error *err);
+
+/** The dynamic solver's time step, s: opt->time_step, or duration / 1000
+ * when that is 0. */
+double fz_dynamic_time_step(const fz_solver_options *opt,
+                            const fz_drive *drive);
 
 /**
  * Dynamic run: the drive profile over drive->duration (ramp: the paper's

@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <flexzoo/flexzoo.h>
 #include <flexzoo/run.h>
 
 #include "json.h"
@@ -121,6 +122,36 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
 
   fputs("{\n  \"case\": ", f);
   fz_json_string(f, c->name);
+  /* Where it comes from: the program, the scenario and when. */
+  fputs(",\n  \"program\": ", f);
+  {
+    char prog[64];
+    snprintf(prog, sizeof prog, "flexzoo %s", fz_version());
+    fz_json_string(f, prog);
+  }
+  fputs(", \"scenario\": {\"path\": ", f);
+  if (res->process.scenario_path)
+    fz_json_string(f, res->process.scenario_path);
+  else
+    fputs("null", f);
+  fputs(", \"sha256\": ", f);
+  if (res->process.scenario_sha256)
+    fz_json_string(f, res->process.scenario_sha256);
+  else
+    fputs("null", f);
+  fputs("}, \"started_utc\": ", f);
+  {
+    const time_t t0 = (time_t)res->process.start_utc;
+    struct tm tm;
+    char buf[32];
+    if (res->process.start_utc > 0 && gmtime_r(&t0, &tm) &&
+        strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm))
+      fz_json_string(f, buf);
+    else
+      fputs("null", f);
+  }
+  if (c->variant >= 0)
+    fprintf(f, ", \"variant\": %ld", c->variant);
   fputs(",\n  \"hinge\": {\"plugin\": ", f);
   fz_json_string(f, c->plugin);
   fputs(", \"file\": ", f);
@@ -134,32 +165,71 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
       fz_json_number(f, res->params[k]);
     }
   fputs("}},\n", f);
-  fprintf(
-      f,
-      "  \"settings\": {\"material\": {\"E_MPa\": %.15g, \"nu\": %.15g, "
-      "\"density_t_per_mm3\": %.15g, \"yield_strength_MPa\": %.15g, "
-      "\"safety_factor\": %.15g}, \"depth_mm\": %.15g,\n"
-      "    \"discretization\": {\"control_points\": %d, \"degree\": %d, "
-      "\"quadrature\": %d, \"knots\": \"%s\", \"membrane_quadrature\": %d},\n"
-      "    \"drive\": {\"from_deg\": %.15g, \"to_deg\": %.15g, "
-      "\"duration_s\": %.15g, \"profile\": \"%s\"},\n"
-      "    \"solver\": {\"kind\": \"%s\", \"tolerance\": %.15g, "
-      "\"max_iterations\": %d, \"max_step_deg\": %.15g, "
-      "\"time_step_s\": %.15g, \"rho_inf\": %.15g},\n"
-      "    \"body2\": {\"width_mm\": %.15g, \"height_mm\": %.15g, "
-      "\"mass_t\": %.15g, \"inertia_t_mm2\": %.15g},\n"
-      "    \"output\": {\"every_deg\": %.15g},\n",
-      c->material.E, c->material.nu, c->material.density,
-      c->material.yield_strength, c->material.safety_factor, c->depth,
-      c->disc.control_points, c->disc.degree, c->disc.quadrature,
-      c->disc.knots == FZ_KNOTS_GRADED ? "graded" : "uniform",
-      c->disc.membrane_quadrature, c->drive.from_deg, c->drive.to_deg,
-      c->drive.duration,
-      c->drive.profile == FZ_PROFILE_SMOOTH ? "smooth" : "ramp",
-      c->solver.kind == FZ_SOLVER_DYNAMIC ? "dynamic" : "static",
-      c->solver.tolerance, c->solver.max_iterations, c->solver.max_step_deg,
-      c->solver.time_step, c->solver.rho_inf, c->body2.width, c->body2.height,
-      c->body2.mass, c->body2.inertia, c->output.every_deg);
+  {
+    /* What applies is written, what does not is null: a static run has no
+     * time step, a dynamic one no step length, a case without the mass
+     * matrix no body-2 mass (never -1 or 0 standing for "none"). */
+    const int dyn = c->solver.kind == FZ_SOLVER_DYNAMIC;
+    double mass = NAN, inertia = NAN;
+    if (res->body2_mass >= 0.0) {
+      mass = res->body2_mass;
+      inertia = res->body2_inertia;
+    }
+    fputs("  \"settings\": {\"material\": {\"E_MPa\": ", f);
+    fz_json_number(f, c->material.E);
+    fputs(", \"nu\": ", f);
+    fz_json_number(f, c->material.nu);
+    fputs(", \"density_t_per_mm3\": ", f);
+    fz_json_number(f, c->material.density);
+    fputs(", \"yield_strength_MPa\": ", f);
+    fz_json_number(f, c->material.yield_strength > 0.0
+                          ? c->material.yield_strength
+                          : NAN);
+    fputs(", \"safety_factor\": ", f);
+    fz_json_number(f, c->material.safety_factor);
+    fputs("}, \"depth_mm\": ", f);
+    fz_json_number(f, c->depth);
+    fprintf(f,
+            ",\n    \"discretization\": {\"control_points\": %d, \"degree\": "
+            "%d, \"quadrature\": %d, \"knots\": \"%s\", "
+            "\"membrane_quadrature\": %d},\n",
+            c->disc.control_points, c->disc.degree, c->disc.quadrature,
+            c->disc.knots == FZ_KNOTS_GRADED ? "graded" : "uniform",
+            c->disc.membrane_quadrature);
+    fputs("    \"drive\": {\"from_deg\": ", f);
+    fz_json_number(f, c->drive.from_deg);
+    fputs(", \"to_deg\": ", f);
+    fz_json_number(f, c->drive.to_deg);
+    fputs(", \"duration_s\": ", f);
+    fz_json_number(f, dyn ? c->drive.duration : NAN);
+    fputs(", \"profile\": ", f);
+    if (dyn)
+      fz_json_string(f,
+                     c->drive.profile == FZ_PROFILE_SMOOTH ? "smooth" : "ramp");
+    else
+      fputs("null", f);
+    fprintf(f, "},\n    \"solver\": {\"kind\": \"%s\", \"tolerance\": ",
+            dyn ? "dynamic" : "static");
+    fz_json_number(f, c->solver.tolerance);
+    fprintf(f, ", \"max_iterations\": %d, \"max_step_deg\": ",
+            c->solver.max_iterations);
+    fz_json_number(f, dyn ? NAN : c->solver.max_step_deg);
+    fputs(", \"time_step_s\": ", f);
+    fz_json_number(f, dyn ? fz_dynamic_time_step(&c->solver, &c->drive) : NAN);
+    fputs(", \"rho_inf\": ", f);
+    fz_json_number(f, dyn ? c->solver.rho_inf : NAN);
+    fputs("},\n    \"body2\": {\"width_mm\": ", f);
+    fz_json_number(f, c->body2.width);
+    fputs(", \"height_mm\": ", f);
+    fz_json_number(f, c->body2.height);
+    fputs(", \"mass_t\": ", f);
+    fz_json_number(f, mass);
+    fputs(", \"inertia_t_mm2\": ", f);
+    fz_json_number(f, inertia);
+    fputs("},\n    \"output\": {\"every_deg\": ", f);
+    fz_json_number(f, c->output.every_deg);
+    fputs("},\n", f);
+  }
   /* The loads on body 2, as given (the reference point when no point). */
   fputs("    \"loads\": [", f);
   for (int i = 0; i < c->nloads; ++i) {
@@ -326,7 +396,12 @@ int fz_json_end(FILE *f, const fz_case *c, const fz_run_result *res) {
           "\"max_residual\": ",
           res->stats.steps, res->stats.rejected, res->stats.iterations,
           res->stats.factorizations);
-  fz_json_number(f, res->stats.max_residual);
+  /* The dynamic solver measures its Newton updates, not residuals. */
+  fz_json_number(f, res->dynamic ? NAN : res->stats.max_residual);
+  if (res->dynamic) {
+    fputs(", \"max_newton_update\": ", f);
+    fz_json_number(f, res->stats.max_update);
+  }
   /* Times say what they measure: CPU time of the thread that ran the case,
    * wall-clock time of the solver's stages (exclusive: a factorisation the
    * path derivatives need counts as assembly and linear algebra), and the

@@ -457,6 +457,7 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
     fz_error_set(err, -1, "out of memory");
     return NULL;
   }
+  m->body2_mass = m->body2_inertia = NAN; /* (no mass matrix yet) */
   m->type = type;
   m->stiff = mat->E * depth;
   m->depth = depth;
@@ -842,6 +843,8 @@ int fz_model_set_mass(fz_model *m, double density, const fz_body2 *b2,
           : mass * (b2->width * b2->width + b2->height * b2->height) / 12.0;
   if (!isfinite(mass) || !isfinite(inertia))
     return fz_error_set(err, -1, "body 2: non-finite mass or inertia");
+  m->body2_mass = mass;
+  m->body2_inertia = inertia;
   /* In the solver's units (divided by E * depth, like the stiffness); the
    * beams are built with depth 1. */
   for (int i = 0; i < m->nsplines; ++i) {
@@ -1122,4 +1125,12 @@ struct fz_kkt *fz_model_kkt_workspace(const fz_model *m) {
   free(rowptr);
   free(col);
   return k;
+}
+
+int fz_model_body2_mass(const fz_model *m, double *mass, double *inertia) {
+  if (!m || !(m->body2_mass >= 0.0))
+    return -1;
+  *mass = m->body2_mass;
+  *inertia = m->body2_inertia;
+  return 0;
 }

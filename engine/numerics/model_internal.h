@@ -31,6 +31,8 @@ struct fz_model {
    * and what leaves the model (torque, public energies) is multiplied. */
   double stiff;
   double depth; /* mm */
+  double body2_mass, body2_inertia; /* t, t mm^2: set with the mass matrix
+                                       (NaN before) */
   /* Mass matrix (dynamic mode and frequencies only): upper triangle and
    * diagonal as triplets; body 2 is a block centred on its frame origin. */
   size_t mass_nnz;

@@ -171,6 +171,8 @@ static int step(dyn *w, double t, double h, fz_error *err) {
          nrm * (nrm / prev) / (1.0 - nrm / prev) <= w->opt->tolerance) ||
         (it >= 2 && prev <= 1e-9 && nrm > 0.25 * prev)) {
       /* Converged: the pseudo-acceleration takes the new true one. */
+      if (nrm > w->st->max_update)
+        w->st->max_update = nrm;
       for (size_t i = 0; i < n; ++i)
         w->a[i] += (1.0 - af) / (1.0 - am) * w->qdd[i];
       w->st->steps++;
@@ -254,6 +256,11 @@ static int emit(dyn *w, double t, double target, int order, fz_path_fn fn,
   return fz_path_point_emit(&pt, fn, ctx, err);
 }
 
+double fz_dynamic_time_step(const fz_solver_options *opt,
+                            const fz_drive *drive) {
+  return opt->time_step > 0.0 ? opt->time_step : drive->duration / 1000.0;
+}
+
 int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,
                    const fz_drive *drive, double every_deg, int order,
                    fz_path_fn fn, void *ctx, fz_solver_stats *stats,
@@ -264,8 +271,7 @@ int fz_dynamic_run(fz_model *m, const fz_solver_options *opt,
   const double every = fabs(every_deg) * DEG;
   const double from = drive->from_deg * DEG, to = drive->to_deg * DEG;
   const double dir = to >= from ? 1.0 : -1.0;
-  const double hmax =
-      opt->time_step > 0.0 ? opt->time_step : drive->duration / 1000.0;
+  const double hmax = fz_dynamic_time_step(opt, drive);
   double t = 0.0;
   long k = 0;
   int rc = 0;

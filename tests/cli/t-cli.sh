@@ -48,7 +48,7 @@ at() {
 # scene NAME: write $tmp/NAME.yaml from stdin.
 scene() { cat >"$tmp/$1.yaml"; }
 
-echo "1..51"
+echo "1..53"
 
 # ---------------------------------------------------------------- usage ---
 fz help --help
@@ -548,5 +548,23 @@ done
 ok $? "run paper.yaml: exit 0, CSV and JSON for the five hinges, static and dynamic (exit $rc, $ncsv csv, $njson json)"
 [ -z "$missing" ] || say "missing:$missing"
 diag "$tmp/paper.err"
+
+# CASE.json says where it comes from, and null for what does not apply
+# (never -1 or 0 standing for "none").
+sha=$(sha256sum "$scenarios/paper.yaml" | cut -d' ' -f1)
+j=$tmp/paper/leaf.json
+jd=$tmp/paper/leaf-dynamic.json
+grep -q "^  \"program\": \"flexzoo [0-9][^\"]*\", \"scenario\": {\"path\": \"$scenarios/paper.yaml\", \"sha256\": \"$sha\"}, \"started_utc\": \"20[0-9-]*T[0-9:]*Z\"" "$j" &&
+  grep -q "\"sha256\": \"$sha\"" "$jd"
+ok $? "CASE.json: the program, the scenario's path and SHA-256, the start time (UTC)"
+grep -q '"time_step_s": null, "rho_inf": null' "$j" &&
+  grep -q '"mass_t": null, "inertia_t_mm2": null' "$j" &&
+  grep -q '"duration_s": null, "profile": null' "$j" &&
+  grep -q '"yield_strength_MPa": null' "$j" &&
+  grep -q '"max_step_deg": null, "time_step_s": 0.01, "rho_inf": 0.8' "$jd" &&
+  grep -q '"mass_t": 1.2e-05, "inertia_t_mm2": 0.02' "$jd" &&
+  grep -q '"max_residual": null, "max_newton_update": [0-9]' "$jd" &&
+  ! grep -q ': -1[,}]' "$j" "$jd"
+ok $? "CASE.json: null where a setting does not apply (static: time step, body-2 mass; dynamic: step length, residual), the values used where it does"
 
 exit $failed
