@@ -350,8 +350,17 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
   built_cases local = {0};
   check_stats st = {0, 0.0};
   size_t kept = 0;
+  int nbad = 0;
   if (!s) {
-    fprintf(stderr, "%s\n", err.msg);
+    /* Every error of the file, not only the first (up to a limit). */
+    fz_error all[FZ_CHECK_MAX_ERRORS];
+    const int n = fz_scenario_errors(file, all, FZ_CHECK_MAX_ERRORS);
+    if (n <= 0)
+      fprintf(stderr, "%s\n", err.msg);
+    for (int i = 0; i < n; ++i)
+      fprintf(stderr, "%s\n", all[i].msg);
+    if (n >= FZ_CHECK_MAX_ERRORS)
+      fprintf(stderr, "flexzoo: %s: stopped after %d errors\n", file, n);
     return EXIT_FAIL;
   }
   local.models = calloc((size_t)s->ncases, sizeof *local.models);
@@ -371,8 +380,11 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
     if (reduce)
       small.disc.control_points = CHECK_CONTROL_POINTS;
     m = fz_case_build(&small, r, file, &local.res[i], &err);
-    if (!m) {
+    if (!m) { /* (the other cases are checked too) */
       fprintf(stderr, "%s\n", err.msg);
+      local.n = i + 1;
+      if (++nbad < FZ_CHECK_MAX_ERRORS)
+        continue;
       built_free(&local);
       fz_scenario_free(s);
       return EXIT_FAIL;
@@ -403,6 +415,11 @@ static int check_scenario(const char *file, fz_registry *r, fz_scenario **out,
     } else {
       fz_model_free(m);
     }
+  }
+  if (nbad) {
+    built_free(&local);
+    fz_scenario_free(s);
+    return EXIT_FAIL;
   }
   if (b)
     *b = local;

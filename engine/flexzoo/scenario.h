@@ -152,6 +152,21 @@ fz_scenario *fz_scenario_load(const char *path, fz_error *err);
 fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
                                fz_error *err);
 
+/** Most errors fz_scenario_errors() reports by default (flexzoo check). */
+#define FZ_CHECK_MAX_ERRORS 20
+
+/**
+ * Every error of scenario file @p path, not only the first: the parser goes
+ * on after an error in a key, a section or a case (the checks across the
+ * keys of a case with an error are left out: they would repeat it). At most
+ * @p max go into @p errs; returns how many (0: the file is valid).
+ */
+int fz_scenario_errors(const char *path, fz_error *errs, int max);
+/** The same for a memory buffer (@p name in the messages). */
+int fz_scenario_parse_errors(const char *name, const char *text, size_t len,
+                             fz_error *errs, int max);
+
+
 /**
  * Variant @p v (0 .. sweep->nvariants - 1) of swept case @p ci: the case as
  * if the varied keys had been written into it with the variant's values,

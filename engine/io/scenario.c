@@ -54,6 +54,8 @@ typedef struct ctx {
   size_t len;
   size_t nnodes;
   fz_mark dmarks[8][8]; /* where defaults: set each key (line 0: not) */
+  fz_error *list;        /* every error, for check (NULL: the first only) */
+  int nlist, maxlist;
 } ctx;
 
 static void node_free(node *n) {
@@ -92,7 +94,15 @@ fail(ctx *c, fz_mark m, const char *fmt, ...) {
       m = end;
   }
   fz_error_set(c->err, -1, "%s:%u:%u: %s", c->file, m.line, m.col, msg);
+  if (c->list && c->nlist < c->maxlist)
+    c->list[c->nlist++] = *c->err;
   return -1;
+}
+
+/* After an error: go on with the next key or case (collecting every error
+ * for check) while there is room for more. */
+static int go_on(const ctx *c) {
+  return c->list && c->nlist < c->maxlist;
 }
 
 /* Length of the UTF-8 sequence that starts with byte @p ch (1 for a stray
@@ -908,6 +918,7 @@ static int apply_section(ctx *c, int si, const node *v, fz_case *cs,
   const sectdef *sd = &sections[si];
   char where[64], what[96];
   seen sn;
+  int errors = 0;
   if (is_null(v))
     return 0;
   if (v->type != N_MAP)
@@ -917,15 +928,20 @@ static int apply_section(ctx *c, int si, const node *v, fz_case *cs,
   snprintf(where, sizeof where, "in %s", sd->name);
   for (size_t i = 0; i + 1 < v->nkid; i += 2) {
     int k = map_key(c, v->kid[i], sd->names, where, &sn);
-    if (k < 0)
-      return -1;
-    snprintf(what, sizeof what, "%s.%s", sd->name, sd->keys[k].name);
-    if (apply_value(c, &sd->keys[k], v->kid[i + 1], what, cs) < 0)
-      return -1;
-    if (marks)
-      marks[k] = v->kid[i]->mark;
+    if (k >= 0) {
+      snprintf(what, sizeof what, "%s.%s", sd->name, sd->keys[k].name);
+      if (apply_value(c, &sd->keys[k], v->kid[i + 1], what, cs) < 0)
+        k = -1;
+      else if (marks)
+        marks[k] = v->kid[i]->mark;
+    }
+    if (k < 0) {
+      if (!go_on(c))
+        return -1;
+      ++errors;
+    }
   }
-  return 0;
+  return errors ? -1 : 0;
 }
 
 static int section_index(const node *k) {
@@ -1197,6 +1213,7 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
   fz_mark marks[NSECT][NKEYMAX];
   const node *name = NULL, *hinge = NULL;
   seen sn;
+  int errors = 0;
 
   if (v->type != N_MAP)
     return fail(c, v->mark, "each case must be a mapping, not %s",
@@ -1209,32 +1226,35 @@ static int load_case(ctx *c, const node *v, const fz_case *tmpl, fz_case *cs) {
   memset(&sn, 0, sizeof sn);
   for (size_t i = 0; i + 1 < v->nkid; i += 2) {
     const node *k = v->kid[i], *val = v->kid[i + 1];
-    int ki = map_key(c, k, case_names, "in case", &sn), si;
-    if (ki < 0)
-      return -1;
-    if (ki == 0) {
+    int ki = map_key(c, k, case_names, "in case", &sn), si, bad = 0;
+    if (ki < 0) {
+      bad = 1;
+    } else if (ki == 0) {
       name = val;
-      if (check_case_name(c, val, cs) < 0)
-        return -1;
+      bad = check_case_name(c, val, cs) < 0;
     } else if (ki == 1) {
       if (val->type != N_SCALAR)
-        return fail(c, val->mark, "description must be a string, not %s",
-                    type_name(val));
+        bad = fail(c, val->mark, "description must be a string, not %s",
+                   type_name(val)) < 0;
     } else if (ki == 2) {
       hinge = val;
-      if (load_hinge(c, val, cs) < 0)
-        return -1;
+      bad = load_hinge(c, val, cs) < 0;
     } else if (ki == CASE_LOADS) {
-      if (load_loads(c, val, cs) < 0)
-        return -1;
+      bad = load_loads(c, val, cs) < 0;
     } else if (ki == CASE_SWEEP) {
       continue; /* read by load_sweep, once the case itself is valid */
     } else {
       si = section_index(k);
-      if (apply_section(c, si, val, cs, marks[si]) < 0)
+      bad = apply_section(c, si, val, cs, marks[si]) < 0;
+    }
+    if (bad) { /* (check: the other keys too, each on its own) */
+      if (!go_on(c))
         return -1;
+      ++errors;
     }
   }
+  if (errors) /* the checks across keys would only repeat them */
+    return -1;
   if (!name)
     return fail(c, v->mark, "case is missing required key 'name'");
   if (!hinge)
@@ -2117,6 +2137,7 @@ static int ascii_casecmp(const char *a, const char *b) {
 static int load_defaults(ctx *c, const node *v, fz_case *tmpl) {
   char qb[QBUF];
   seen sn;
+  int errors = 0;
   if (is_null(v))
     return 0;
   if (v->type != N_MAP)
@@ -2124,30 +2145,30 @@ static int load_defaults(ctx *c, const node *v, fz_case *tmpl) {
   memset(&sn, 0, sizeof sn);
   for (size_t i = 0; i + 1 < v->nkid; i += 2) {
     const node *k = v->kid[i];
-    int si;
-    if (k->type == N_SCALAR && (scalar_is(k, "name") || scalar_is(k, "hinge") ||
-                                scalar_is(k, "description")))
-      return fail(c, k->mark, "'%s' is only allowed in a case, not in defaults",
-                  Q(qb, k));
-    if (map_key(c, k, defaults_names, "in defaults", &sn) < 0)
-      return -1;
-    if (scalar_is(k, "loads")) {
-      if (load_loads(c, v->kid[i + 1], tmpl) < 0)
+    if ((k->type == N_SCALAR &&
+         (scalar_is(k, "name") || scalar_is(k, "hinge") ||
+          scalar_is(k, "description")) &&
+         fail(c, k->mark, "'%s' is only allowed in a case, not in defaults",
+              Q(qb, k)) < 0) ||
+        map_key(c, k, defaults_names, "in defaults", &sn) < 0 ||
+        (scalar_is(k, "loads") ? load_loads(c, v->kid[i + 1], tmpl)
+                               : apply_section(c, section_index(k),
+                                               v->kid[i + 1], tmpl,
+                                               c->dmarks[section_index(k)])) <
+            0) {
+      if (!go_on(c))
         return -1;
-      continue;
+      ++errors;
     }
-    si = section_index(k);
-    if (apply_section(c, si, v->kid[i + 1], tmpl, c->dmarks[si]) < 0)
-      return -1;
   }
-  return 0;
+  return errors ? -1 : 0;
 }
 
 static int load_scenario(ctx *c, const node *root, fz_scenario *s) {
   const node *ver = NULL, *defs = NULL, *cases = NULL;
   fz_case tmpl;
   seen sn;
-  int version = 0;
+  int version = 0, bad = 0;
 
   /* The version first: a file for another schema gets that message, not
    * a complaint about keys this version does not know. */
@@ -2181,8 +2202,11 @@ static int load_scenario(ctx *c, const node *root, fz_scenario *s) {
     return fail(c, root->mark, "missing required key 'cases'");
 
   fz_case_defaults(&tmpl);
-  if (defs && load_defaults(c, defs, &tmpl) < 0)
-    return -1;
+  if (defs && load_defaults(c, defs, &tmpl) < 0) {
+    if (!go_on(c))
+      return -1;
+    ++bad; /* (check: the cases too) */
+  }
 
   if (cases->type != N_SEQ && !is_null(cases))
     return fail(c, cases->mark, "cases must be a sequence, not %s",
@@ -2213,29 +2237,48 @@ static int load_scenario(ctx *c, const node *root, fz_scenario *s) {
     fz_case *cs = &s->cases[i];
     scenario_priv *p = s->priv;
     const node *sweep;
-    if (load_case(c, cases->kid[i], &tmpl, cs) < 0)
-      return -1;
+    if (load_case(c, cases->kid[i], &tmpl, cs) < 0) {
+      if (!go_on(c))
+        return -1;
+      ++bad; /* (check: the next case too) */
+      s->ncases = (int)i + 1;
+      continue;
+    }
     p->case_node[i] = cases->kid[i];
     if ((sweep = map_find(cases->kid[i], "sweep"))) {
       if (load_sweep(c, sweep, cases->kid[i], cs, &p->sweeps[i],
-                     p->targets[i]) < 0)
-        return -1;
+                     p->targets[i]) < 0) {
+        if (!go_on(c))
+          return -1;
+        ++bad;
+        s->ncases = (int)i + 1;
+        continue;
+      }
       cs->sweep = &p->sweeps[i];
     }
     for (size_t j = 0; j < i; ++j) {
       const fz_case *o = &s->cases[j];
+      int dup = 0;
+      if (!o->name[0]) /* (a case that failed before its name) */
+        continue;
       if (strcmp(o->name, cs->name) == 0)
-        return fail(c, cs->mark, "duplicate case name '%s' (first at %u:%u)",
-                    cs->name, o->mark.line, o->mark.col);
-      if (ascii_casecmp(o->name, cs->name) == 0)
-        return fail(c, cs->mark,
-                    "case name '%s' differs from '%s' (at %u:%u) only in "
-                    "letter case: their output files would collide",
-                    cs->name, o->name, o->mark.line, o->mark.col);
+        dup = fail(c, cs->mark, "duplicate case name '%s' (first at %u:%u)",
+                   cs->name, o->mark.line, o->mark.col);
+      else if (ascii_casecmp(o->name, cs->name) == 0)
+        dup = fail(c, cs->mark,
+                   "case name '%s' differs from '%s' (at %u:%u) only in "
+                   "letter case: their output files would collide",
+                   cs->name, o->name, o->mark.line, o->mark.col);
+      if (dup < 0) {
+        if (!go_on(c))
+          return -1;
+        ++bad;
+        break;
+      }
     }
     s->ncases = (int)i + 1;
   }
-  return 0;
+  return bad ? -1 : 0;
 }
 
 /* ------------------------------------------------------------ public --- */
@@ -2285,17 +2328,23 @@ void fz_scenario_free(fz_scenario *s) {
   free(s);
 }
 
-fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
-                               fz_error *err) {
+/* Parse @p text; with @p list, every error goes there too (at most @p max,
+ * their number in *@p nlist) and the parser goes on after each. */
+static fz_scenario *parse_list(const char *name, const char *text, size_t len,
+                               fz_error *err, fz_error *list, int max,
+                               int *nlist) {
   ctx c;
   node *root = NULL;
   fz_scenario *s = NULL;
   fz_mark start = {1, 1};
+  fz_error local = {0};
 
   /* All of it: dmarks (where defaults set a key) is read for every case. */
   memset(&c, 0, sizeof c);
   c.file = name ? name : "<input>";
-  c.err = err;
+  c.err = err ? err : &local;
+  c.list = list;
+  c.maxlist = list ? max : 0;
   c.text = text ? text : "";
   c.len = text ? len : 0;
   c.nnodes = 0;
@@ -2336,10 +2385,20 @@ fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
 fail:
   node_free(root);
   fz_scenario_free(s);
+  if (nlist)
+    *nlist = c.nlist;
+  if (list && c.nlist > 0 && err)
+    *err = list[0]; /* the first, as without a list */
   return NULL;
 }
 
-fz_scenario *fz_scenario_load(const char *path, fz_error *err) {
+fz_scenario *fz_scenario_parse(const char *name, const char *text, size_t len,
+                               fz_error *err) {
+  return parse_list(name, text, len, err, NULL, 0, NULL);
+}
+
+static fz_scenario *load_list(const char *path, fz_error *err,
+                              fz_error *list, int max, int *nlist) {
   FILE *f;
   char *buf = NULL;
   size_t len = 0, cap = 0;
@@ -2387,7 +2446,7 @@ fz_scenario *fz_scenario_load(const char *path, fz_error *err) {
     }
   }
   fclose(f);
-  s = fz_scenario_parse(path, buf ? buf : "", len, err);
+  s = parse_list(path, buf ? buf : "", len, err, list, max, nlist);
   free(buf);
   return s;
 
@@ -2395,4 +2454,45 @@ fail:
   fclose(f);
   free(buf);
   return NULL;
+}
+
+fz_scenario *fz_scenario_load(const char *path, fz_error *err) {
+  return load_list(path, err, NULL, 0, NULL);
+}
+
+int fz_scenario_errors(const char *path, fz_error *errs, int max) {
+  fz_error err = {0};
+  int n = 0;
+  fz_scenario *s;
+  if (max < 1)
+    return -1;
+  s = load_list(path, &err, errs, max, &n);
+  if (s) {
+    fz_scenario_free(s);
+    return 0;
+  }
+  if (n == 0) { /* not the text: the file itself (cannot open, too large) */
+    errs[0] = err;
+    n = 1;
+  }
+  return n;
+}
+
+int fz_scenario_parse_errors(const char *name, const char *text, size_t len,
+                             fz_error *errs, int max) {
+  fz_error err = {0};
+  int n = 0;
+  fz_scenario *s;
+  if (max < 1)
+    return -1;
+  s = parse_list(name, text, len, &err, errs, max, &n);
+  if (s) {
+    fz_scenario_free(s);
+    return 0;
+  }
+  if (n == 0) {
+    errs[0] = err;
+    n = 1;
+  }
+  return n;
 }

@@ -48,7 +48,7 @@ at() {
 # scene NAME: write $tmp/NAME.yaml from stdin.
 scene() { cat >"$tmp/$1.yaml"; }
 
-echo "1..53"
+echo "1..54"
 
 # ---------------------------------------------------------------- usage ---
 fz help --help
@@ -533,6 +533,28 @@ grep -q '^edge1 = 95 ' "$tmp/design/plots/fig3-centrodes.gp" &&
 ok $? "the figures take the bodies' edges from the model (x = 95 and 105 mm), not the paper's"
 [ -s "$tmp/design/plots/fig-shape.gp" ] && grep -q 'short-shape.csv' "$tmp/design/plots/fig-shape.gp"
 ok $? "fig-shape.gp is written and reads short-shape.csv"
+
+# check reports every error of a file, each at its place, and the cases'
+# build errors after them.
+scene errors <<'EOF2'
+flexzoo: 1
+defaults:
+  material: {E: -3}
+cases:
+  - name: a
+    hinge: {plugin: leaf}
+    drive: {to: abc}
+  - name: b
+    hinge: {plugin: leaf}
+    solver: {tolerance: 5}
+EOF2
+fz errors check "$tmp/errors.yaml"
+[ $rc -eq 1 ] && [ "$(wc -l <"$tmp/errors.err")" -eq 3 ] &&
+  grep -q ':3:17: material.E must be > 0' "$tmp/errors.err" &&
+  grep -q ':7:17: drive.to must be a number' "$tmp/errors.err" &&
+  grep -q ':10:25: solver.tolerance must be in' "$tmp/errors.err"
+ok $? "check reports every error of a file (3), not only the first (exit $rc)"
+diag "$tmp/errors.err"
 
 # ------------------------------------------------------------- the paper ---
 fz paper run "$scenarios/paper.yaml" -o "$tmp/paper"

@@ -131,6 +131,23 @@ static const char *contract(const unsigned char *data, size_t size, char *why,
     snprintf(why, whysize, "NULL without an error status");
     return why;
   }
+  {
+    /* Every error (flexzoo check): at least one, the first the same. */
+    static fz_error all[FZ_CHECK_MAX_ERRORS];
+    const int k = fz_scenario_parse_errors(FUZZ_NAME, (const char *)data,
+                                           size, all, FZ_CHECK_MAX_ERRORS);
+    if (k < 1 || strcmp(all[0].msg, msg) != 0) {
+      snprintf(why, whysize,
+               "every-error mode: %d errors, the first not the parser's", k);
+      return why;
+    }
+    for (int e = 0; e < k; ++e)
+      if (strncmp(all[e].msg, FUZZ_NAME ":", strlen(FUZZ_NAME) + 1) != 0) {
+        snprintf(why, whysize, "every-error mode: error %d without the file",
+                 e);
+        return why;
+      }
+  }
   n = strlen(FUZZ_NAME);
   if (strncmp(msg, FUZZ_NAME ":", n + 1) != 0 ||
       sscanf(msg + n + 1, "%u:%u: %n", &line, &col, &used) != 2 || !used ||

@@ -982,8 +982,54 @@ static void test_hostile_more(void) {
   }
 }
 
+/* Every error of a file (flexzoo check), each at its place, the first one
+ * also what fz_scenario_load says. */
+static void test_all_errors(void) {
+  static const char text[] = "flexzoo: 1\n"
+                             "defaults:\n"
+                             "  material: {E: -3}\n"
+                             "cases:\n"
+                             "  - name: a\n"
+                             "    hinge: {plugin: leaf}\n"
+                             "    drive: {to: abc, frm: 3}\n"
+                             "  - name: b\n"
+                             "    hinge: {plugin: leaf}\n"
+                             "  - name: c\n"
+                             "    hinge: {plugin: leaf}\n"
+                             "    solver: {tolerance: 5}\n"
+                             "  - name: b\n"
+                             "    hinge: {plugin: leaf}\n";
+  const char *tmp = getenv("TMPDIR");
+  char path[4096];
+  fz_error errs[FZ_CHECK_MAX_ERRORS], first = {0, ""}, two[2];
+  int fd, n = -1, n2 = -1;
+  snprintf(path, sizeof path, "%s/t-scenario-XXXXXX",
+           tmp && *tmp ? tmp : "/tmp");
+  fd = mkstemp(path);
+  if (fd >= 0) {
+    close(fd);
+    write_file(path, text, sizeof text - 1);
+    n = fz_scenario_errors(path, errs, FZ_CHECK_MAX_ERRORS);
+    n2 = fz_scenario_errors(path, two, 2);
+    fz_scenario_free(fz_scenario_load(path, &first));
+  }
+  tap_ok(n == 5 && strstr(errs[0].msg, ":3:17: material.E must be > 0") &&
+             strstr(errs[1].msg, ":7:17: drive.to must be a number") &&
+             strstr(errs[2].msg, ":7:22: unknown key 'frm' in drive") &&
+             strstr(errs[3].msg, ":12:25: solver.tolerance must be in") &&
+             strstr(errs[4].msg, ":13:5: duplicate case name 'b'"),
+         "every error of a file, in order: %d (%s ... %s)", n,
+         n > 0 ? errs[0].msg : "", n > 4 ? errs[4].msg : "");
+  tap_ok(strcmp(first.msg, n > 0 ? errs[0].msg : "?") == 0 && n2 == 2,
+         "the first is fz_scenario_load's; at most as many as asked for (%d)",
+         n2);
+  if (fd >= 0)
+    unlink(path);
+}
+
 int main(void) {
-  tap_plan(162 + 32);
+  tap_plan(164 + 32);
+  test_all_errors();
   test_share();
   test_defaults();
   test_merge();
