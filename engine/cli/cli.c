@@ -1153,8 +1153,9 @@ static int cmd_run(const options *o) {
       }
       snprintf(stem, sizeof stem, "%s-sweep", c->name);
       if (w < 0 || (w > 0 && gnuplot[0] &&
-                    fz_plot_render_script(d, gnuplot, stem, &signal_child,
-                                          &err) < 0)) {
+                    fz_plot_render_script(d, gnuplot, stem,
+                                          (unsigned)c->output.plots,
+                                          &signal_child, &err) < 0)) {
         fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
         rc = EXIT_FAIL;
       }
@@ -1168,8 +1169,13 @@ static int cmd_run(const options *o) {
     const char *env = getenv("FLEXZOO_GNUPLOT");
     const char *gnuplot = env && *env ? env : FZ_GNUPLOT;
     const int n = fz_plot_write_scripts(s, geo, d, &err);
+    unsigned formats = 0; /* what the plotted cases ask for, together */
+    for (int i = 0; i < s->ncases; ++i)
+      if (!s->cases[i].sweep)
+        formats |= (unsigned)s->cases[i].output.plots;
     if (n < 0 || (n > 0 && gnuplot[0] &&
-                  fz_plot_render(d, gnuplot, &signal_child, &err) < 0)) {
+                  fz_plot_render_formats(d, gnuplot, formats, &signal_child,
+                                         &err) < 0)) {
       fprintf(stderr, "flexzoo: plots failed: %s\n", err.msg);
       rc = EXIT_FAIL;
     } else if (n == 0 && !o->quiet) {

@@ -225,7 +225,8 @@ int sweep_merge(const char *dir, int quiet) {
           gnuplot[0]) {
         char stem[FZ_NAME_MAX + 8];
         snprintf(stem, sizeof stem, "%s-sweep", e->d_name);
-        if (fz_plot_render_script(d, gnuplot, stem, NULL, &err) < 0)
+        if (fz_plot_render_script(d, gnuplot, stem,
+                                  FZ_PLOT_SVG | FZ_PLOT_PNG, NULL, &err) < 0)
           fprintf(stderr, "flexzoo: merge: plots failed: %s\n", err.msg);
       }
     }

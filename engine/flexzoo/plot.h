@@ -79,7 +79,7 @@ int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
 
 /**
  * Run @p gnuplot (a path, or a name looked up on PATH) on every known
- * figure script present in `DIR/plots/`, one process per script, no shell
+ * figure script present in `DIR/plots/`, all in one process, no shell
  * involved, with `DIR/plots` as working directory and the pictures drawn
  * into a private scratch directory, then moved into place (and recorded for
  * the manifest). While gnuplot runs its PID is in @p child (may be NULL),
@@ -94,9 +94,20 @@ int fz_plot_write_scripts(const fz_scenario *s, const fz_plot_geometry *geo,
 int fz_plot_render(fz_outdir *d, const char *gnuplot,
                    volatile sig_atomic_t *child, fz_error *err);
 
-/** Render one script `DIR/plots/STEM.gp` as fz_plot_render() does. */
+/** Picture formats (output.plots). */
+enum fz_plot_format { FZ_PLOT_SVG = 1u << 0, FZ_PLOT_PNG = 1u << 1 };
+
+/** The same in the formats of @p formats (FZ_PLOT_SVG always), every
+ * script in one gnuplot process (its start costs more than most figures);
+ * fz_plot_render() draws both formats. */
+int fz_plot_render_formats(fz_outdir *d, const char *gnuplot, unsigned formats,
+                           volatile sig_atomic_t *child, fz_error *err);
+
+/** Render one script `DIR/plots/STEM.gp` as fz_plot_render_formats()
+ * does. */
 int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
-                          volatile sig_atomic_t *child, fz_error *err);
+                          unsigned formats, volatile sig_atomic_t *child,
+                          fz_error *err);
 
 /**
  * The figure of a parameter study (DESIGN.md 6.4): from the summary

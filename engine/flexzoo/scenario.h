@@ -42,7 +42,8 @@ typedef struct fz_output {
   unsigned
       quantities; /**< enum fz_quantity mask (flexzoo/quantity.h), non-empty */
   unsigned formats; /**< enum fz_format mask, non-empty */
-  int plots;        /**< 0/1 */
+  int plots;        /**< 0: none, else enum fz_plot_format bits (SVG 1 always,
+                         PNG 2): true is both, [svg] the SVG only */
   int stop_at_yield; /**< 0/1: the path ends where the stress reaches the
                           allowable one (material.yield_strength) */
   int shape_points;  /**< points per beam in CASE-shape.csv, >= 2 (41) */

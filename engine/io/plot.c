@@ -711,6 +711,8 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
   fprintf(f, "/" FZ_PLOT_SUBDIR " && gnuplot %s.gp\n\n", fig->name);
 
   fprintf(f,
+          "# (one gnuplot draws every figure of a run: nothing carries over)\n"
+          "reset\n"
           "set encoding utf8\n"
           "set datafile separator \",\"\n"
           "set terminal svg size %d,%d dynamic enhanced font \"Sans,12\" "
@@ -718,6 +720,8 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
           "# plotdir: where the pictures go (flexzoo renders into a private\n"
           "# directory and moves them here; unset, they go beside this file).\n"
           "if (!exists(\"plotdir\")) plotdir = \"\"\n"
+          "# formats: \"svg\" or \"svg png\" (output.plots; unset: both)\n"
+          "if (!exists(\"formats\")) formats = \"svg png\"\n"
           "set output plotdir.\"%s.svg\"\n\n",
           width, height, fig->name);
   fputs("# Style: one line type (colour) per case, in scenario order; edit "
@@ -741,7 +745,7 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
   if (fig->panels) {
     /* gnuplot's replot draws only a multiplot's last panel: draw it all
      * once per terminal. */
-    fputs("do for [pass = 1:2] {\n"
+    fputs("do for [pass = 1:(strstrt(formats, \"png\") > 0 ? 2 : 1)] {\n"
           "if (pass == 2) {\n",
           f);
     png_terminal(f, width, height, fig->name);
@@ -755,8 +759,11 @@ static void write_script(FILE *f, const figure *fig, const fz_scenario *s,
         "(Debian's\n"
         "# gnuplot-nox does), else the libgd png terminal.\n",
         f);
+  fputs("unset output\n"
+        "if (strstrt(formats, \"png\") > 0) {\n",
+        f);
   png_terminal(f, width, height, fig->name);
-  fputs("replot\nunset output\n", f);
+  fputs("replot\nunset output\n}\n", f);
 }
 
 /* OUTDIR/plots/NAME.EXT as a name inside the output directory. */
@@ -879,10 +886,12 @@ static void close_pipes(int a[2], int b[2]) {
 enum { STAGE_CHDIR = 1, STAGE_EXEC = 2 };
 
 static int run_gnuplot(const char *dir, int dirfd, const char *gnuplot,
-                       const char *script, const char *plotdir,
-                       volatile sig_atomic_t *child, fz_error *err) {
+                       char *const *scripts, int nscripts, const char *plotdir,
+                       const char *formats, volatile sig_atomic_t *child,
+                       fz_error *err) {
   int errp[2] = {-1, -1}, failp[2] = {-1, -1}, status, report[2] = {0, 0};
-  char *argv[5], assign[128];
+  char *argv[NFIGURES + 8], assign[192];
+  const char *script = nscripts == 1 ? scripts[0] : "*.gp";
   pid_t pid;
   tail t = {{0}, 0};
   ssize_t got;
@@ -897,12 +906,17 @@ static int run_gnuplot(const char *dir, int dirfd, const char *gnuplot,
     return -1;
   }
   /* execvp() takes char *const[] but does not modify the strings. */
-  snprintf(assign, sizeof assign, "plotdir='%s'", plotdir);
+  snprintf(assign, sizeof assign, "plotdir='%s'; formats='%s'", plotdir,
+           formats);
   argv[0] = (char *)gnuplot;
   argv[1] = (char *)"-e";
   argv[2] = assign;
-  argv[3] = (char *)script;
-  argv[4] = NULL;
+  const int most = (int)NFIGURES + 4;
+  if (nscripts > most)
+    nscripts = most;
+  for (int k = 0; k < nscripts; ++k)
+    argv[3 + k] = scripts[k];
+  argv[3 + nscripts] = NULL;
   pid = fork();
   if (pid < 0) {
     fz_error_set(err, -1, "cannot run gnuplot on %s/%s: fork: %s", dir, script,
@@ -989,37 +1003,53 @@ static int run_gnuplot(const char *dir, int dirfd, const char *gnuplot,
                       dir, script, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-/* Draw one script's SVG and PNG in the scratch directory and move them
- * into place. */
-static int render_one(fz_outdir *d, const char *dir, int pfd,
-                      const char *gnuplot, const char *name,
-                      volatile sig_atomic_t *child, fz_error *err) {
-  char script[256], file[256], rel[96], pic[128];
-  snprintf(script, sizeof script, "%s.gp", name);
+/* Draw the scripts @p names (stems) in one gnuplot, their SVG (and PNG)
+ * in the scratch directory, then move them into place. */
+static int render(fz_outdir *d, const char *dir, int pfd, const char *gnuplot,
+                  const char *const *names, int n, unsigned formats,
+                  volatile sig_atomic_t *child, fz_error *err) {
+  char scripts[NFIGURES + 4][96], *argv[NFIGURES + 4], file[256], rel[96],
+      pic[128];
+  const int png = (formats & FZ_PLOT_PNG) != 0;
+  if (n > (int)NFIGURES + 4)
+    n = (int)NFIGURES + 4;
   /* The pictures are drawn in a private directory (nobody else can put
    * a link where gnuplot writes) and moved into place when complete. */
   if (fz_outdir_scratch(d, FZ_PLOT_SUBDIR, rel, sizeof rel, err) < 0)
     return -1;
-  for (int e = 0; e < 2; ++e) {
-    snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
-    if (fz_outdir_scratch_expect(d, FZ_PLOT_SUBDIR, pic, err) < 0)
-      return -1;
+  for (int k = 0; k < n; ++k) {
+    snprintf(scripts[k], sizeof scripts[k], "%s.gp", names[k]);
+    argv[k] = scripts[k];
+    for (int e = 0; e <= png; ++e) {
+      snprintf(pic, sizeof pic, "%s.%s", names[k], e ? "png" : "svg");
+      if (fz_outdir_scratch_expect(d, FZ_PLOT_SUBDIR, pic, err) < 0)
+        return -1;
+    }
   }
-  if (run_gnuplot(dir, pfd, gnuplot, script, rel, child, err) < 0)
+  if (run_gnuplot(dir, pfd, gnuplot, argv, n, rel, png ? "svg png" : "svg",
+                  child, err) < 0)
     return -1;
-  for (int e = 0; e < 2; ++e) {
-    snprintf(pic, sizeof pic, "%s.%s", name, e ? "png" : "svg");
-    figure_file(file, sizeof file, name, e ? "png" : "svg");
-    if (fz_outdir_adopt(d, pic, file, -1, err) < 0)
-      return -1;
-  }
+  for (int k = 0; k < n; ++k)
+    for (int e = 0; e <= png; ++e) {
+      snprintf(pic, sizeof pic, "%s.%s", names[k], e ? "png" : "svg");
+      figure_file(file, sizeof file, names[k], e ? "png" : "svg");
+      if (fz_outdir_adopt(d, pic, file, -1, err) < 0)
+        return -1;
+    }
   return 0;
 }
 
 int fz_plot_render(fz_outdir *d, const char *gnuplot,
                    volatile sig_atomic_t *child, fz_error *err) {
+  return fz_plot_render_formats(d, gnuplot, FZ_PLOT_SVG | FZ_PLOT_PNG, child,
+                                err);
+}
+
+int fz_plot_render_formats(fz_outdir *d, const char *gnuplot, unsigned formats,
+                           volatile sig_atomic_t *child, fz_error *err) {
   char dir[FZ_OUTPATH_MAX + 64], script[256];
-  int ran = 0, pfd;
+  const char *names[NFIGURES];
+  int n = 0, pfd;
   struct stat st;
   if (!d)
     return fz_error_set(err, -1, "plots: no output directory");
@@ -1029,23 +1059,24 @@ int fz_plot_render(fz_outdir *d, const char *gnuplot,
   if ((pfd = fz_outdir_fd(d, FZ_PLOT_SUBDIR, err)) < 0)
     return -1;
   for (size_t k = 0; k < NFIGURES; ++k) {
-    const char *name = figures[k].name;
-    snprintf(script, sizeof script, "%s.gp", name);
+    snprintf(script, sizeof script, "%s.gp", figures[k].name);
     if (fstatat(pfd, script, &st, AT_SYMLINK_NOFOLLOW) != 0) {
       if (errno == ENOENT)
         continue; /* not drawable from this run's data */
       return fz_error_set(err, -1, "cannot read %s/%s: %s", dir, script,
                           strerror(errno));
     }
-    if (render_one(d, dir, pfd, gnuplot, name, child, err) < 0)
-      return -1;
-    ++ran;
+    names[n++] = figures[k].name;
   }
-  return ran;
+  /* One gnuplot for all of them: its start costs more than most figures. */
+  if (n && render(d, dir, pfd, gnuplot, names, n, formats, child, err) < 0)
+    return -1;
+  return n;
 }
 
 int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
-                          volatile sig_atomic_t *child, fz_error *err) {
+                          unsigned formats, volatile sig_atomic_t *child,
+                          fz_error *err) {
   char dir[FZ_OUTPATH_MAX + 64];
   int pfd;
   if (!d || !gnuplot || !*gnuplot)
@@ -1053,7 +1084,8 @@ int fz_plot_render_script(fz_outdir *d, const char *gnuplot, const char *stem,
   snprintf(dir, sizeof dir, "%s/" FZ_PLOT_SUBDIR, fz_outdir_path(d));
   if ((pfd = fz_outdir_fd(d, FZ_PLOT_SUBDIR, err)) < 0)
     return -1;
-  return render_one(d, dir, pfd, gnuplot, stem, child, err);
+  return render(d, dir, pfd, gnuplot, &stem, 1, formats | FZ_PLOT_SVG, child,
+                err);
 }
 
 /* ------------------------------------------------------ a study's figure --- */
@@ -1313,10 +1345,11 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
       fputs("EOD\n", o);
     }
     fprintf(o,
-            "\nset encoding utf8\n"
+            "\nreset\nset encoding utf8\n"
             "set terminal svg size %zu,%zu dynamic enhanced font \"Sans,11\" "
             "background rgb \"white\"\n"
             "if (!exists(\"plotdir\")) plotdir = \"\"\n"
+            "if (!exists(\"formats\")) formats = \"svg png\"\n"
             "set output plotdir.\"%s.svg\"\n"
             "set grid\nset linetype cycle 12\n"
             "set linetype 1 lc rgb \"#0072b2\" lw 2 pt 7\n"
@@ -1325,7 +1358,7 @@ int fz_plot_sweep_script(fz_outdir *d, const char *name, const char *summary,
             "set linetype 4 lc rgb \"#cc79a7\" lw 2 pt 11\n"
             "set linetype 5 lc rgb \"#e69f00\" lw 2 pt 13\n"
             "set linetype 6 lc rgb \"#56b4e9\" lw 2 pt 7\n"
-            "do for [pass = 1:2] {\n"
+            "do for [pass = 1:(strstrt(formats, \"png\") > 0 ? 2 : 1)] {\n"
             "if (pass == 2) {\n",
             cols * 430, rows * 320 + 40, stem);
     png_terminal(o, (int)(cols * 430), (int)(rows * 320 + 40), stem);

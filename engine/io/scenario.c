@@ -580,7 +580,7 @@ static int safe_char(char ch) {
 
 /* ---------------------------------------------------- schema tables --- */
 
-enum kind { K_REAL, K_INT, K_ENUM, K_BOOL, K_LIST };
+enum kind { K_REAL, K_INT, K_ENUM, K_BOOL, K_LIST, K_PLOTS };
 enum range { R_NONE, R_POS, R_OPEN, R_LOPEN, R_CLOSED };
 
 typedef struct keydef {
@@ -606,6 +606,7 @@ static const char *const continuation_words[] = {"parameter", "arclength",
                                                  NULL};
 static const char *const kind_words[] = {"static", "dynamic", NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
+static const char *const picture_words[] = {"svg", "png", NULL};
 
 #define OFF(m) offsetof(fz_case, m)
 
@@ -684,7 +685,8 @@ static const keydef output_keys[] = {
      NULL}, /* the words of the quantity table */
     {"formats", K_LIST, OFF(output.formats), R_NONE, 0, 0, "format",
      format_words},
-    {"plots", K_BOOL, OFF(output.plots), R_NONE, 0, 0, NULL, NULL},
+    {"plots", K_PLOTS, OFF(output.plots), R_NONE, 0, 0, "picture format",
+     picture_words},
     {"stop_at_yield", K_BOOL, OFF(output.stop_at_yield), R_NONE, 0, 0, NULL,
      NULL},
     {"shape_points", K_INT, OFF(output.shape_points), R_CLOSED, 2, 10000, NULL,
@@ -886,6 +888,26 @@ static int apply_value(ctx *c, const keydef *kd, const node *v,
     else
       return fail(c, v->mark, "%s must be true or false (got '%s')", what,
                   Q(qb, v));
+    memcpy(base, &i, sizeof i);
+    return 0;
+  }
+  case K_PLOTS: { /* true (SVG and PNG), false, or [svg] / [svg, png] */
+    unsigned m = 0;
+    if (v->type == N_SEQ) {
+      if (apply_list(c, kd, v, what, &m) < 0)
+        return -1;
+      if (!(m & 1u))
+        return fail(c, v->mark,
+                    "%s: the SVG is always drawn: [svg] or [svg, png]", what);
+      i = (int)m;
+    } else {
+      keydef b = *kd;
+      b.kind = K_BOOL;
+      if (apply_value(c, &b, v, what, cs) < 0)
+        return -1;
+      memcpy(&i, base, sizeof i);
+      i = i ? 3 : 0;
+    }
     memcpy(base, &i, sizeof i);
     return 0;
   }
@@ -2312,7 +2334,7 @@ void fz_case_defaults(fz_case *c) {
   c->output.every_deg = 1.0;
   c->output.quantities = fz_quantities_default();
   c->output.formats = FZ_FMT_CSV;
-  c->output.plots = 1;
+  c->output.plots = 3; /* SVG and PNG (enum fz_plot_format) */
   c->output.shape_points = 41;
   c->output.shape_every_deg = 15.0;
   c->material.safety_factor = 1.0;

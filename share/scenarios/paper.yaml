@@ -25,7 +25,7 @@ defaults:
     quantities: [torque, stiffness, fixed_centrode, moving_centrode,
                  icr_distance, inflection]
     formats: [csv, json]
-    plots: true
+    plots: [svg]                                    # PNG too: [svg, png]
 
 cases:
   - name: circular

@@ -145,10 +145,12 @@ defaults:
     shape_every: 15   # deg between the shapes, a multiple of every, > 0; the
                       # last angle (and a stop at yield) always has one
                       # (default 15)
-    plots: true       # true | false: write gnuplot scripts of the paper's
-                      # figures to <outdir>/plots and draw them (SVG, PNG) if
-                      # gnuplot was found at configure time; a case with a
-                      # sweep gets plots/NAME-sweep (default true)
+    plots: true       # true | false | [svg] | [svg, png]: write gnuplot
+                      # scripts of the paper's figures to <outdir>/plots and
+                      # draw them, all in one gnuplot process, if gnuplot was
+                      # found at configure time: true is SVG and PNG, [svg]
+                      # the SVG only (the PNG costs more than the SVG); a case
+                      # with a sweep gets plots/NAME-sweep (default true)
     variants: false   # a case with a sweep: also each variant's rows, in
                       # <outdir>/NAME/00042.csv (CASE.csv's columns), one per
                       # variant (default false: NAME/summary.csv only)

@@ -77,7 +77,7 @@ pictures() {
   return 0
 }
 
-echo "1..18"
+echo "1..20"
 
 # ---- default quantities: all seven figures -------------------------------
 scene "$tmp/all.yaml" ""
@@ -252,5 +252,22 @@ fz quiet -q run "$tmp/all.yaml" -o "$tmp/quiet"
 [ $rc -eq 0 ] && [ ! -s "$tmp/quiet.err" ] && [ -s "$tmp/quiet/plots/fig4-icr-distance.gp" ]
 ok $? "-q: plots written and nothing on stderr"
 [ -s "$tmp/quiet.err" ] && diag "$tmp/quiet.err"
+
+# output.plots: [svg]: the SVG only (PNG on request), in one gnuplot.
+scene "$tmp/svg.yaml" ", plots: [svg]"
+fz svg run "$tmp/svg.yaml" -o "$tmp/svg"
+if [ $rendering -eq 1 ]; then
+  [ $rc -eq 0 ] && [ -s "$tmp/svg/plots/fig4-icr-distance.svg" ] &&
+    [ "$(ls "$tmp/svg/plots" | grep -c '\.svg$')" -eq 7 ] &&
+    ! ls "$tmp/svg/plots" | grep -q '\.png$'
+  ok $? "plots: [svg]: the seven SVGs and no PNG"
+else
+  skip "configured without gnuplot" "plots: [svg]: the seven SVGs and no PNG"
+fi
+scene "$tmp/png.yaml" ", plots: [png]"
+fz png check "$tmp/png.yaml"
+[ $rc -eq 1 ] && grep -q ':3:45: output.plots: the SVG is always drawn: \[svg\] or \[svg, png\]' "$tmp/png.err"
+ok $? "plots: [png] is an error: the SVG is always drawn"
+diag "$tmp/png.err"
 
 exit $failed

@@ -116,7 +116,7 @@ static void test_share(void) {
            c->output.quantities);
     tap_ok(c->output.formats == (FZ_FMT_CSV | FZ_FMT_JSON) &&
                c->output.plots == 1,
-           "paper formats csv|json, plots true");
+           "paper formats csv|json, plots [svg] (the SVG only)");
     tap_ok(c->mark.line == 33 && c->mark.col == 5 &&
                c->plugin_mark.line == 34 && c->plugin_mark.col == 21,
            "paper case 2 marks %u:%u, plugin %u:%u", c->mark.line, c->mark.col,
@@ -224,7 +224,7 @@ static void test_defaults(void) {
              d.output.quantities ==
                  (FZ_Q_TORQUE | FZ_Q_STIFFNESS | FZ_Q_FIXED_CENTRODE |
                   FZ_Q_MOVING_CENTRODE | FZ_Q_ICR_DISTANCE | FZ_Q_INFLECTION) &&
-             d.output.formats == FZ_FMT_CSV && d.output.plots == 1,
+             d.output.formats == FZ_FMT_CSV && d.output.plots == 3,
          "built-in output");
   tap_ok(strcmp(fz_quantity_name(FZ_Q_TORQUE), "torque") == 0 &&
              strcmp(fz_quantity_name(FZ_Q_ICR_DISTANCE), "icr_distance") == 0 &&
