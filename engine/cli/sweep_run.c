@@ -708,6 +708,19 @@ static void progress_line(size_t done, size_t total, size_t failed,
   fputs(final ? "\n" : "   ", stderr);
 }
 
+/* The worker threads of this rank (o->threads); how many started (0:
+ * none, said on stderr). */
+static int start_workers(pool *p, pthread_t **tids) {
+  int nt = 0;
+  *tids = calloc((size_t)p->o->threads, sizeof **tids);
+  for (int i = 0; *tids && i < p->o->threads; ++i)
+    if (pthread_create(&(*tids)[i], NULL, worker, p) == 0)
+      ++nt;
+  if (nt == 0)
+    fprintf(stderr, "flexzoo: cannot start a worker thread\n");
+  return nt;
+}
+
 /* Rank 0 has told every other rank that there is nothing (more) to do. */
 static int ranks_released;
 
@@ -803,12 +816,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     total += k->count;
   }
   if (p.remote) {
-    tids = calloc((size_t)o->threads, sizeof *tids);
-    for (int i = 0; tids && i < o->threads; ++i)
-      if (pthread_create(&tids[i], NULL, worker, &p) == 0)
-        ++nt;
-    if (nt == 0) {
-      fprintf(stderr, "flexzoo: cannot start a worker thread\n");
+    if ((nt = start_workers(&p, &tids)) == 0) {
       sweep_mpi_abort(1);
       exit(1);
     }
@@ -825,12 +833,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
   /* Rank 0 hands variants out to the other ranks and takes their rows;
    * its threads solve too. */
   p.ranks_active = sweep_mpi_ranks() - 1;
-  tids = calloc((size_t)o->threads, sizeof *tids);
-  for (int i = 0; tids && i < o->threads; ++i)
-    if (pthread_create(&tids[i], NULL, worker, &p) == 0)
-      ++nt;
-  if (nt == 0) {
-    fprintf(stderr, "flexzoo: cannot start a worker thread\n");
+  if ((nt = start_workers(&p, &tids)) == 0) {
     rc = -1;
     goto done;
   }
