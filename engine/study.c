@@ -48,14 +48,12 @@ int fz_variant_run(const fz_scenario *s, int ci, size_t v,
   fz_error err = {0};
   fz_model *m = NULL;
   char msg[FZ_ERROR_MAX + 64] = "";
-  int ok = 0, made = 0;
+  int ok = 0;
 
   memset(&res, 0, sizeof res);
   fz_summary_stats_init(&st);
-  if (fz_scenario_variant(s, ci, v, &c, &err) == 0) {
-    made = 1;
+  if (fz_scenario_variant(s, ci, v, &c, &err) == 0)
     m = fz_case_build(&c, reg, s->file, &res, &err);
-  }
   if (m) {
     variant_rows vr = {&c, &res, &st, csv, 0};
     if (csv && fz_csv_begin(csv, &c, &res) != 0) {
@@ -91,7 +89,7 @@ int fz_variant_run(const fz_scenario *s, int ci, size_t v,
     strip_dir(err.msg, s->file);
     snprintf(msg, sizeof msg, "%s", err.msg);
   }
-  *row = fz_summary_row(ok && made ? &c : base, v, ok ? &res : NULL,
+  *row = fz_summary_row(ok ? &c : base, v, ok ? &res : NULL,
                         ok ? &st : NULL, msg[0] ? msg : NULL);
   fz_run_result_clear(&res);
   if (!*row)

@@ -731,7 +731,7 @@ typedef struct plain_run {
   built_cases *b;
   fz_plot_geometry *geo;
   fz_process_times proc;
-  int progress;
+  int progress, threads; /* -j */
   plain_job *jobs;
   pthread_mutex_t mu, io;
   pthread_cond_t cv;
@@ -870,7 +870,7 @@ static void *plain_worker(void *arg) {
  * none); stops at the first that fails, as a serial run would. */
 static int plain_cases(plain_run *pr, fz_manifest_info *info, int *any_plots) {
   const int n = pr->s->ncases;
-  const int nt = pr->o->jobs > 0 ? pr->o->jobs : online_cpus();
+  const int nt = pr->threads;
   pthread_t *tids;
   int started = 0, rc = EXIT_OK, todo = 0;
   pr->jobs = calloc((size_t)n, sizeof *pr->jobs);
@@ -1111,6 +1111,7 @@ static int cmd_run(const options *o) {
     pr.geo = geo;
     pr.proc = proc;
     pr.progress = progress;
+    pr.threads = so.threads;
     rc = plain_cases(&pr, &info, &any_plots);
   }
   built_free(&b);

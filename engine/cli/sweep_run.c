@@ -31,7 +31,6 @@ typedef struct sink {
   char *oldline;
   size_t oldcap;
   fz_outfile *out;
-  size_t nfields;       /* fields of the header (for pending rows) */
   char *header;
   char name[FZ_NAME_MAX + 32]; /* the summary's file name */
 } sink;
@@ -62,6 +61,7 @@ typedef struct pool {
   /* MPI, rank 0: jobs out at the other ranks, ranks still working. */
   size_t remote_out;
   int ranks_active;
+  double last_serve; /* when serve() last polled */
   /* MPI, the other ranks: the jobs rank 0 sent, and whether it has more. */
   int remote;
   struct job { int si; size_t li; } *queue;
@@ -82,6 +82,14 @@ void sweep_summary_name(const fz_case *c, const sweep_opts *o, char *buf,
              o->shard_n);
   else
     snprintf(buf, size, "%s/summary.csv", c->name);
+}
+
+/* The variants of swept case @p c in this shard: K, K + N, ... below its
+ * count. */
+static size_t shard_count(const fz_case *c, const sweep_opts *o) {
+  const size_t nv = c->sweep->nvariants, k = (size_t)o->shard_k,
+               n = (size_t)o->shard_n;
+  return nv > k ? (nv - k + n - 1) / n : 0;
 }
 
 static double now_s(void) {
@@ -134,8 +142,7 @@ static int sweep_take_job(pool *p, int *si, size_t *li) {
   return rc;
 }
 
-static size_t sweep_variant_of(const pool *p, int si, size_t li) {
-  (void)si;
+static size_t sweep_variant_of(const pool *p, size_t li) {
   return (size_t)p->o->shard_k + li * (size_t)p->o->shard_n;
 }
 
@@ -173,7 +180,7 @@ static void sweep_put_row(pool *p, int si, size_t li, char *row, int status,
 /* Solve one variant, with its own CSV when output.variants asks. */
 static char *sweep_solve(pool *p, int si, size_t li, int *status) {
   const sink *k = &p->sinks[si];
-  const size_t v = sweep_variant_of(p, si, li);
+  const size_t v = sweep_variant_of(p, li);
   fz_outfile *csv = NULL;
   char *row = NULL;
   if (k->c->output.variants && p->d) {
@@ -232,8 +239,13 @@ static void *worker(void *pv) {
 static void serve(pool *p) {
   int from, tag;
   size_t n;
-  if (sweep_mpi_ranks() < 2)
+  /* Every 0.2 ms at most: a probe polls MPI's transports (tens of
+   * microseconds). */
+  if (sweep_mpi_ranks() < 2 || p->ranks_active <= 0 ||
+      now_s() - p->last_serve < 2e-4)
     return;
+  p->last_serve = now_s();
+  sweep_mpi_sent(0); /* (the buffers of the jobs sent that have gone) */
   while (sweep_mpi_probe(&from, &tag, &n)) {
     char *buf = malloc(n + 1);
     if (!buf || sweep_mpi_recv(from, tag, buf, n) < 0) {
@@ -373,49 +385,6 @@ static int remote_loop(pool *p) {
 
 /* -------------------------------------------------------- the sinks --- */
 
-/* A pending row: the variant and its values, the rest empty. */
-static char *pending_row(const sink *k, size_t v) {
-  char *line = fz_summary_row(k->c, v, NULL, NULL, NULL);
-  size_t n = 0, commas = 0;
-  if (!line)
-    return NULL;
-  /* fz_summary_row wrote "V,failed,values,..." : keep V and the values,
-   * say pending, and leave every other field empty. */
-  {
-    const int naxes = k->c->sweep->naxes;
-    char *out = malloc(strlen(line) + k->nfields + 16), *q;
-    const char *s = line;
-    if (!out) {
-      free(line);
-      return NULL;
-    }
-    q = out;
-    /* the variant */
-    while (*s && *s != ',')
-      *q++ = *s++;
-    memcpy(q, ",pending", 8);
-    q += 8;
-    s = strchr(s + 1, ','); /* skip "failed" */
-    commas = 2;
-    for (int a = 0; s && a < naxes; ++a) {
-      int quoted = 0;
-      *q++ = *s++; /* the comma */
-      while (*s && (quoted || *s != ',') && *s != '\n') {
-        if (*s == '"')
-          quoted = !quoted;
-        *q++ = *s++;
-      }
-      ++commas;
-    }
-    for (n = commas; n < k->nfields; ++n)
-      *q++ = ',';
-    *q++ = '\n';
-    *q = '\0';
-    free(line);
-    return out;
-  }
-}
-
 /* The earlier summary's row of local index @p li (resume). */
 static const char *old_row(sink *k, size_t li, const sweep_opts *o) {
   const size_t v = (size_t)o->shard_k + li * (size_t)o->shard_n;
@@ -428,8 +397,7 @@ static const char *old_row(sink *k, size_t li, const sweep_opts *o) {
   return NULL;
 }
 
-static int write_row(pool *p, sink *k, const char *row) {
-  (void)p;
+static int write_row(sink *k, const char *row) {
   if (!k->out) /* (a checkpoint that failed: the study is ending) */
     return -1;
   return fputs(row, fz_outfile_stream(k->out)) < 0 ? -1 : 0;
@@ -441,10 +409,10 @@ static int flush_sink(pool *p, sink *k) {
     const size_t li = k->next;
     if (k->old && k->old[li]) {
       const char *r = old_row(k, li, p->o);
-      if (!r || write_row(p, k, r) < 0)
+      if (!r || write_row(k, r) < 0)
         return -1;
     } else if (k->ring[li % k->cap]) {
-      const int rc = write_row(p, k, k->ring[li % k->cap]);
+      const int rc = write_row(k, k->ring[li % k->cap]);
       free(k->ring[li % k->cap]);
       k->ring[li % k->cap] = NULL;
       if (rc < 0)
@@ -597,7 +565,6 @@ int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
   p.o = o;
   for (int i = 0; i < s->ncases && rc == 0; ++i) {
     const fz_case *c = &s->cases[i];
-    const size_t nv = c->sweep ? c->sweep->nvariants : 0;
     char name[FZ_NAME_MAX + 32];
     size_t resumed = 0, failed = 0;
     sink k;
@@ -606,10 +573,7 @@ int sweep_check_resume(const fz_scenario *s, fz_outdir *d,
     memset(&k, 0, sizeof k);
     k.ci = i;
     k.c = c;
-    k.count = nv > (size_t)o->shard_k
-                  ? (nv - (size_t)o->shard_k + (size_t)o->shard_n - 1) /
-                        (size_t)o->shard_n
-                  : 0;
+    k.count = shard_count(c, o);
     if (!(k.header = fz_summary_header(c))) {
       fprintf(stderr, "flexzoo: out of memory\n");
       return -1;
@@ -649,7 +613,7 @@ static int checkpoint(pool *p, sink *k) {
     char *r = li - k->next < k->cap ? k->ring[li % k->cap] : NULL;
     int rc;
     if (r) { /* done, waiting for an earlier one: kept as old */
-      rc = write_row(p, k, r);
+      rc = write_row(k, r);
       free(r);
       k->ring[li % k->cap] = NULL;
       pthread_mutex_lock(&p->mu);
@@ -657,10 +621,10 @@ static int checkpoint(pool *p, sink *k) {
       pthread_mutex_unlock(&p->mu);
     } else if (k->old[li]) {
       const char *o = old_row(k, li, p->o);
-      rc = o ? write_row(p, k, o) : -1;
+      rc = o ? write_row(k, o) : -1;
     } else {
-      char *pr = pending_row(k, sweep_variant_of(p, 0, li));
-      rc = pr ? write_row(p, k, pr) : -1;
+      char *pr = fz_summary_pending_row(k->c, sweep_variant_of(p, li));
+      rc = pr ? write_row(k, pr) : -1;
       free(pr);
     }
     if (rc < 0)
@@ -735,7 +699,6 @@ void sweep_release_ranks(void) {
   p.ranks_active = sweep_mpi_ranks() - 1;
   while (p.ranks_active > 0) {
     serve(&p);
-    sweep_mpi_sent(0);
     usleep(500);
   }
   sweep_mpi_sent(1);
@@ -750,7 +713,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
   pthread_t *tids = NULL;
   int nt = 0, rc = 0;
   size_t total = 0, finished = 0, failed = 0, resumed = 0;
-  double t0 = now_s(), last_progress = 0, last_serve = 0;
+  double t0 = now_s(), last_progress = 0;
   /* Checkpoints: every minute, and never more than a twentieth of the
    * time (FLEXZOO_CHECKPOINT_S sets the minute). */
   const char *cps = getenv("FLEXZOO_CHECKPOINT_S");
@@ -775,17 +738,12 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     sink *k;
     char name[FZ_NAME_MAX + 32];
     fz_error err = {0};
-    size_t nv;
     if (!c->sweep)
       continue;
     k = &p.sinks[p.nsinks++];
     k->ci = i;
     k->c = c;
-    nv = c->sweep->nvariants;
-    k->count = nv > (size_t)o->shard_k
-                   ? (nv - (size_t)o->shard_k + (size_t)o->shard_n - 1) /
-                         (size_t)o->shard_n
-                   : 0;
+    k->count = shard_count(c, o);
     if (sweep_mpi_rank() > 0) { /* rows go to rank 0, which writes */
       p.remote = 1;
       continue;
@@ -798,9 +756,6 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
       rc = -1;
       goto done;
     }
-    for (const char *q = k->header; *q; ++q)
-      k->nfields += *q == ',';
-    ++k->nfields;
     sweep_summary_name(c, o, name, sizeof name);
     snprintf(k->name, sizeof k->name, "%s", name);
     if (o->resume && load_old(&p, k, name, &resumed, &failed, 1) < 0) {
@@ -860,13 +815,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
         ++ts.tv_sec;
       }
       pthread_mutex_unlock(&p.mu);
-      /* Rank 0: the other ranks' requests and rows, every 0.2 ms at most
-       * (a probe polls MPI's transports, tens of microseconds). */
-      if (p.ranks_active > 0 && now_s() - last_serve >= 2e-4) {
-        serve(&p);
-        sweep_mpi_sent(0);
-        last_serve = now_s();
-      }
+      serve(&p); /* (rank 0: the other ranks' requests and rows) */
       pthread_mutex_lock(&p.mu);
       if (!p.ndone)
         pthread_cond_timedwait(&p.cv, &p.mu, &ts);
@@ -876,11 +825,7 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     p.done = NULL;
     p.ndone = p.capdone = 0;
     pthread_mutex_unlock(&p.mu);
-    if (p.ranks_active > 0 && now_s() - last_serve >= 2e-4) {
-      serve(&p); /* (also while rows keep coming in) */
-      sweep_mpi_sent(0);
-      last_serve = now_s();
-    }
+    serve(&p); /* (also while rows keep coming in) */
     for (size_t j = 0; j < nb; ++j) {
       sink *k = &p.sinks[batch[j].si];
       if (!batch[j].row) {
@@ -945,12 +890,12 @@ int sweep_run(const fz_scenario *s, const fz_registry *reg, fz_outdir *d,
     while (rc == 0 && k->next < k->count) {
       char *r = k->ring[k->next % k->cap];
       if (!r) {
-        r = pending_row(k, sweep_variant_of(&p, i, k->next));
+        r = fz_summary_pending_row(k->c, sweep_variant_of(&p, k->next));
         ++t->pending;
       } else {
         k->ring[k->next % k->cap] = NULL;
       }
-      if (!r || write_row(&p, k, r) < 0)
+      if (!r || write_row(k, r) < 0)
         rc = -1;
       free(r);
       ++k->next;

@@ -224,6 +224,9 @@ char *fz_summary_header(const fz_case *c);
  * @p message says why); an ok one's message holds its warnings. */
 char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
                      const fz_summary_stats *st, const char *message);
+/** Variant @p v's row before it is solved (status pending, its values,
+ * the rest empty): what an interrupted study leaves for --resume. */
+char *fz_summary_pending_row(const fz_case *c, size_t v);
 
 #ifdef __cplusplus
 }

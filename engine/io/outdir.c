@@ -856,17 +856,18 @@ const char *fz_outdir_manifest_name(const fz_outdir *d) {
   return d ? d->manifest : FZ_MANIFEST_NAME;
 }
 
-FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
-                     fz_error *err) {
+/* Open @p name ("NAME/summary.csv": one level of subdirectory) for
+ * reading, never through a link and never creating the subdirectory; < 0
+ * with *@p missing set when it is not there, or with @p err. */
+static int open_existing(fz_outdir *d, const char *name, int *missing,
+                         fz_error *err) {
   const char *slash = strchr(name, '/');
-  int dirfd = d->fd, fd;
-  FILE *f;
+  int dirfd = d->fd, fd, e;
   *missing = 0;
-  if (!safe_name(name)) {
-    fz_error_set(err, -1, "%s/%s: not a file name of an output directory",
-                 d->path, name);
-    return NULL;
-  }
+  if (!safe_name(name))
+    return fz_error_set(err, -1,
+                        "%s/%s: not a file name of an output directory",
+                        d->path, name);
   if (slash) {
     char sub[NAME_LEN];
     memcpy(sub, name, (size_t)(slash - name));
@@ -875,28 +876,31 @@ FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
     if (dirfd < 0) {
       if (errno == ENOENT) {
         *missing = 1;
-        return NULL;
+        return -1;
       }
-      fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
-                   describe_open_error(d->fd, sub, errno));
-      return NULL;
+      return fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
+                          describe_open_error(d->fd, sub, errno));
     }
   }
   fd = openat(dirfd, slash ? slash + 1 : name,
               O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0) {
-    const int e = errno;
-    if (e == ENOENT)
-      *missing = 1;
-    else
-      fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
-                   describe_open_error(dirfd, slash ? slash + 1 : name, e));
-    if (slash)
-      close(dirfd);
-    return NULL;
-  }
+  e = errno;
+  if (fd < 0 && e == ENOENT)
+    *missing = 1;
+  else if (fd < 0)
+    fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
+                 describe_open_error(dirfd, slash ? slash + 1 : name, e));
   if (slash)
     close(dirfd);
+  return fd;
+}
+
+FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
+                     fz_error *err) {
+  const int fd = open_existing(d, name, missing, err);
+  FILE *f;
+  if (fd < 0)
+    return NULL;
   if (!(f = fdopen(fd, "r"))) {
     fz_error_set(err, -1, "cannot read %s/%s: %s", d->path, name,
                  strerror(errno));
@@ -906,29 +910,15 @@ FILE *fz_outdir_read(fz_outdir *d, const char *name, int *missing,
 }
 
 int fz_outdir_keep(fz_outdir *d, const char *name, long rows, fz_error *err) {
-  const char *slash = strchr(name, '/');
   char sha[65];
   long long bytes = 0;
-  int dirfd, fd, rc;
-  if (!safe_name(name))
-    return fz_error_set(err, -1, "%s/%s: not a file name of an output "
-                                 "directory",
-                        d->path, name);
-  if (slash) {
-    char sub[NAME_LEN];
-    memcpy(sub, name, (size_t)(slash - name));
-    sub[slash - name] = '\0';
-    if ((dirfd = fz_outdir_fd(d, sub, err)) < 0)
-      return -1;
-  } else {
-    dirfd = d->fd;
-  }
-  fd = openat(dirfd, slash ? slash + 1 : name,
-              O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  int missing, rc;
+  const int fd = open_existing(d, name, &missing, err);
   if (fd < 0)
-    return fz_error_set(err, -1, "cannot keep %s/%s: %s", d->path, name,
-                        describe_open_error(dirfd, slash ? slash + 1 : name,
-                                            errno));
+    return missing ? fz_error_set(err, -1, "cannot keep %s/%s: it is not "
+                                           "there",
+                                  d->path, name)
+                   : -1;
   rc = sha256_fd(fd, sha, &bytes);
   close(fd);
   if (rc != 0 || record_file(d, name, rows, bytes, sha) < 0)

@@ -652,13 +652,16 @@ char *fz_summary_header(const fz_case *c) {
   return l.s;
 }
 
-char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
-                     const fz_summary_stats *st, const char *message) {
+/* A row: @p status, the values, and with @p res (an ok variant) its
+ * statistics; the fields of what was not computed are empty. */
+static char *summary_row(const fz_case *c, size_t v, const char *status,
+                         const fz_run_result *res, const fz_summary_stats *st,
+                         const char *message) {
   columns cols;
   line l = {0};
   char b[48];
   summary_columns(c, &cols);
-  snprintf(b, sizeof b, "%zu,%s", v, res ? "ok" : "failed");
+  snprintf(b, sizeof b, "%zu,%s", v, status);
   puts_(&l, b);
   for (int k = 0; c->sweep && k < c->sweep->naxes; ++k) {
     put(&l, ",", 1);
@@ -712,4 +715,13 @@ char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
     return NULL;
   }
   return l.s;
+}
+
+char *fz_summary_row(const fz_case *c, size_t v, const fz_run_result *res,
+                     const fz_summary_stats *st, const char *message) {
+  return summary_row(c, v, res ? "ok" : "failed", res, st, message);
+}
+
+char *fz_summary_pending_row(const fz_case *c, size_t v) {
+  return summary_row(c, v, "pending", NULL, NULL, NULL);
 }

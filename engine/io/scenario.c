@@ -1639,6 +1639,15 @@ static size_t axis_index(const fz_sweep *sw, size_t v, int k, double *u) {
   return SIZE_MAX;
 }
 
+/* The point of a range at fraction @p f of the way (geometric for a log
+ * range); @p last: the end itself, exactly. */
+static double range_at(const fz_sweep_axis *ax, double f, int last) {
+  if (last)
+    return ax->to;
+  return ax->kind == FZ_AXIS_LOG ? ax->from * pow(ax->to / ax->from, f)
+                                 : ax->from + (ax->to - ax->from) * f;
+}
+
 static size_t axis_value(const fz_sweep *sw, size_t v, int k, char text[48],
                          double *num, int *plain) {
   const fz_sweep_axis *ax = &sw->axis[k];
@@ -1654,15 +1663,9 @@ static size_t axis_value(const fz_sweep *sw, size_t v, int k, char text[48],
       *num = x;
     return strlen(text);
   }
-  if (i == SIZE_MAX) /* random in the range */
-    x = ax->kind == FZ_AXIS_LOG ? ax->from * exp(u * log(ax->to / ax->from))
-                                : ax->from + (ax->to - ax->from) * u;
-  else if (i + 1 == ax->count)
-    x = ax->to;
-  else if (ax->kind == FZ_AXIS_LOG)
-    x = ax->from * pow(ax->to / ax->from, (double)i / (double)(ax->count - 1));
-  else
-    x = ax->from + (ax->to - ax->from) * ((double)i / (double)(ax->count - 1));
+  x = i == SIZE_MAX ? range_at(ax, u, 0) /* random in the range */
+                    : range_at(ax, (double)i / (double)(ax->count - 1),
+                               i + 1 == ax->count);
   {
     const size_t n = number_text(x, ax->integer, text);
     int r;
@@ -1808,31 +1811,18 @@ static int load_axis(ctx *c, const node *k, const node *v, int mode,
   /* Each value the axis will take (random: its two bounds), checked as
    * its key would check it; integer keys get integers. */
   {
-    fz_sweep one;
-    size_t nv = ax->count ? ax->count : 2;
-    memset(&one, 0, sizeof one);
-    one.mode = FZ_SWEEP_ZIP;
-    one.naxes = 1;
-    one.axis[0] = *ax;
-    one.axis[0].count = nv;
-    one.nvariants = nv;
+    const size_t nv = ax->count ? ax->count : 2;
     for (size_t i = 0; i < nv; ++i) {
+      const double raw =
+          range_at(ax, (double)i / (double)(nv - 1), i + 1 == nv);
       char text[48];
-      double x;
-      int plain;
-      axis_value(&one, i, 0, text, &x, &plain);
-      if (ax->integer && mode != FZ_SWEEP_RANDOM) {
-        const double raw =
-            i + 1 == nv ? ax->to
-            : ax->kind == FZ_AXIS_LOG
-                ? ax->from * pow(ax->to / ax->from, (double)i / (double)(nv - 1))
-                : ax->from + (ax->to - ax->from) * ((double)i / (double)(nv - 1));
-        if (fabs(raw - nearbyint(raw)) > 1e-9 * fmax(1.0, fabs(raw)))
-          return fail(c, (steps ? steps : k)->mark,
-                      "vary.%s: %s takes integers, but from %g to %g in %zu "
-                      "steps gives %.6g",
-                      ax->path, ax->path, ax->from, ax->to, nv, raw);
-      }
+      if (ax->integer && mode != FZ_SWEEP_RANDOM &&
+          fabs(raw - nearbyint(raw)) > 1e-9 * fmax(1.0, fabs(raw)))
+        return fail(c, (steps ? steps : k)->mark,
+                    "vary.%s: %s takes integers, but from %g to %g in %zu "
+                    "steps gives %.6g",
+                    ax->path, ax->path, ax->from, ax->to, nv, raw);
+      number_text(raw, ax->integer, text);
       /* (an end's error at that end; a value between them at the key) */
       if (check_value(c, t, ax, text, 1,
                       i == 0        ? from->mark

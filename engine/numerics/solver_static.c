@@ -863,26 +863,27 @@ static void inverse3(const double A[3][3], double B[3][3]) {
   B[2][2] = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det;
 }
 
+/* The response @p v of the factored system to a unit load on body 2's
+ * coordinate @p j. Not refined: the LU of derivatives() (at x, or within
+ * REUSE_DIST of it) gives body 2's compliance to 1e-8 (central
+ * differences, the notch hinges the worst); a refinement sweep for each
+ * column (2e-9) cost a quarter more of a converged run. */
+static void unit_response(walk *w, int j, double *v) {
+  memset(v, 0, w->N * sizeof *v);
+  v[w->m->body_off + (size_t)j] = 1.0;
+  fz_kkt_solve(w->kkt, v);
+}
+
 static void support(walk *w, double out[9]) {
   const size_t b = w->m->body_off, dr = w->ndof + w->drive_row;
-  /* Not refined: the LU of derivatives() (at x, or within REUSE_DIST of
-   * it) gives body 2's compliance to 1e-8 (central differences, the notch
-   * hinges the worst); a sweep for each column (2e-9) cost a quarter more
-   * of a converged run. */
-  const int sweep = 0;
   double C[2][2], lam[2], Sbb[2][2], Sbp[2], Spb[2], Spp, S[3][3], T[3][3];
-  double *v = w->rhs, *r = w->Fp; /* free after derivatives() */
+  double *v = w->rhs; /* free after derivatives() */
   const double *t = w->dtan;
   if (w->load_path) {
     /* No drive: three solves give body 2's whole compliance. */
     double Cb[3][3];
     for (int j = 0; j < 3; ++j) {
-      memset(r, 0, w->N * sizeof *r);
-      r[b + (size_t)j] = 1.0;
-      memcpy(v, r, w->N * sizeof *v);
-      fz_kkt_solve(w->kkt, v);
-      if (sweep)
-        refine(w, v, r);
+      unit_response(w, j, v);
       for (int i = 0; i < 3; ++i)
         Cb[i][j] = v[b + (size_t)i];
     }
@@ -890,12 +891,7 @@ static void support(walk *w, double out[9]) {
     goto transform;
   }
   for (int j = 0; j < 2; ++j) {
-    memset(r, 0, w->N * sizeof *r);
-    r[b + (size_t)j] = 1.0;
-    memcpy(v, r, w->N * sizeof *v);
-    fz_kkt_solve(w->kkt, v);
-    if (sweep)
-      refine(w, v, r);
+    unit_response(w, j, v);
     C[0][j] = v[b];
     C[1][j] = v[b + 1];
     lam[j] = v[dr];
