@@ -280,6 +280,11 @@ check_PROGRAMS += tests/exact/t-zoo
 tests_exact_t_zoo_SOURCES = tests/exact/t-zoo.c tests/exact.c tests/exact.h
 tests_exact_t_zoo_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-zoo
+# The model against the one-piece hinge (issue 19): elastic junctions and
+# plane strain, leaves against a stored table of our 2-D FE.
+check_PROGRAMS += tests/exact/t-fidelity
+tests_exact_t_fidelity_LDADD = $(TEST_LDADD)
+TESTS += tests/exact/t-fidelity
 # Load-controlled paths: the end-loaded cantilever, buckling.
 check_PROGRAMS += tests/exact/t-loadpath
 tests_exact_t_loadpath_LDADD = $(TEST_LDADD)
@@ -518,17 +523,21 @@ clean-local: fuzz-clean
 # -------------------------------------------------------------- benchmark ---
 # Run time against error (tests/bench/README.md): built and run by
 # `make bench` only; `make check` neither builds nor runs it.
-EXTRA_PROGRAMS = tests/bench/bench tests/bench/bench-accuracy
+EXTRA_PROGRAMS = tests/bench/bench tests/bench/bench-accuracy \
+	tests/bench/fe/hinge2d
 tests_bench_bench_SOURCES = tests/bench/bench.c tests/exact.c tests/exact.h
 tests_bench_bench_LDADD = $(TEST_LDADD)
 tests_bench_bench_accuracy_SOURCES = tests/bench/accuracy.c tests/exact.c \
 	tests/exact.h
 tests_bench_bench_accuracy_LDADD = $(TEST_LDADD)
-CLEANFILES += tests/bench/bench$(EXEEXT) tests/bench/bench-accuracy$(EXEEXT)
+tests_bench_fe_hinge2d_SOURCES = tests/bench/fe/hinge2d.c
+tests_bench_fe_hinge2d_LDADD = $(LIBM)
+CLEANFILES += tests/bench/bench$(EXEEXT) tests/bench/bench-accuracy$(EXEEXT) \
+	tests/bench/fe/hinge2d$(EXEEXT)
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
 	tests/bench/process-time.sh tests/bench/size-scaling.sh \
 	tests/bench/quantity-cost.sh tests/bench/study-rate.sh \
-	tests/bench/README.md tests/bench/RESULTS.md
+	tests/bench/README.md tests/bench/RESULTS.md tests/bench/fe/run-fe.sh
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
 	BENCH='$(abs_top_builddir)/tests/bench/bench$(EXEEXT)' \
@@ -536,6 +545,13 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(SHELL) $(srcdir)/tests/bench/run-bench.sh \
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
+# The beam model against 2-D plane-stress FE of the one-piece hinge
+# (issue 19; needs ccx, Debian calculix-ccx), about 2 minutes.
+bench-fe: tests/bench/fe/hinge2d$(EXEEXT)
+	HINGE2D='$(abs_top_builddir)/tests/bench/fe/hinge2d$(EXEEXT)' \
+	  $(SHELL) $(srcdir)/tests/bench/fe/run-fe.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-fe
 # Whole-process cost of `flexzoo run` on the paper's five hinges (paper and
 # converged settings), about 20 s; also part of `make bench`.
 bench-process: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)

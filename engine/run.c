@@ -504,7 +504,8 @@ fz_model *fz_case_build(const fz_case *c, const fz_registry *reg,
 fz_model *fz_case_model(const fz_case *c, const fz_hinge_type *type,
                         const double *params, const fz_discretization *d,
                         int with_mass, fz_error *err) {
-  fz_model *m = fz_model_new(type, params, &c->material, c->depth, d, err);
+  fz_model *m =
+      fz_model_new_opts(type, params, &c->material, c->depth, d, &c->model, err);
   if (m && c->nloads > 0 &&
       fz_model_set_loads(m, c->loads, c->nloads, err) < 0) {
     fz_model_free(m);

@@ -32,6 +32,19 @@ typedef struct fz_model fz_model;
 fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
                        const fz_material *mat, double depth,
                        const fz_discretization *disc, fz_error *err);
+/**
+ * The same with the model options @p opt (NULL: the paper's model, rigid
+ * junctions, plane stress). With elastic junctions every beam end clamped
+ * to a body is lengthened into the body by FZ_ROOT_LENGTH times its
+ * thickness there (constant thickness, along its reference line): the
+ * root compliance of a strip built into a body of its material. The beam's
+ * reference arc length s0 then starts inside body 1's side. Plane strain
+ * takes E / (1 - nu^2) for E.
+ */
+fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
+                            const fz_material *mat, double depth,
+                            const fz_discretization *disc,
+                            const fz_model_options *opt, fz_error *err);
 /** Free a model (NULL is fine). */
 void fz_model_free(fz_model *m);
 

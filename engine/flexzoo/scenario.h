@@ -126,6 +126,8 @@ typedef struct fz_case {
   fz_output output;
   fz_mark hinge_mark;       /**< hinge.params (or hinge), for build errors */
   fz_body2 body2;           /**< body 2 (dynamic mode, frequencies) */
+  fz_model_options model;   /**< how the beams stand for the real hinge
+                                 (`model:`; zero: the paper's) */
   fz_mark solver_kind_mark; /**< where solver.kind was set (line 0: default) */
   fz_load loads[FZ_MAX_LOADS]; /**< constant loads on body 2 (DESIGN.md 6.1) */
   int nloads;

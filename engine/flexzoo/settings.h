@@ -33,6 +33,33 @@ enum fz_knots {
       1 /**< knots graded by the compliance, C1 breaks at junctions */
 };
 
+/** How the beams stand for the real, one-piece hinge (DESIGN.md 6.5;
+ * scenario key `model:`). The zero value is the paper's model. */
+enum fz_junctions {
+  FZ_JUNCTIONS_RIGID = 0,  /**< beams clamped in rigid bodies (the paper) */
+  FZ_JUNCTIONS_ELASTIC = 1 /**< the bodies are of the beams' material: every
+                                clamped end gets a strip's root compliance */
+};
+enum fz_section_model {
+  FZ_SECTION_PLANE_STRESS = 0, /**< E (a thin part: the paper) */
+  FZ_SECTION_PLANE_STRAIN = 1  /**< E / (1 - nu^2) (a deep part) */
+};
+typedef struct fz_model_options {
+  int junctions; /**< enum fz_junctions */
+  int section;   /**< enum fz_section_model */
+} fz_model_options;
+
+/**
+ * The root compliance of a strip of thickness t built into a body of its
+ * own material, as the extra free length per clamped end over t: the strip
+ * turns at its root as if it were FZ_ROOT_LENGTH t longer. Our 2-D
+ * plane-stress FE of leaves built into blocks of their material
+ * (tests/bench/fe, RESULTS.md "Issue 19"), extrapolated in the mesh: 0.421,
+ * 0.422, 0.423 at t/L = 0.025, 0.05, 0.1 (0.44 at 0.25); O'Donnell (J.
+ * Appl. Mech., 1960) has about 0.42.
+ */
+#define FZ_ROOT_LENGTH 0.42
+
 /** Discretisation of every beam of a case. */
 typedef struct fz_discretization {
   int control_points;      /**< per spline, > degree */

@@ -607,6 +607,9 @@ static const char *const continuation_words[] = {"parameter", "arclength",
 static const char *const kind_words[] = {"static", "dynamic", NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
 static const char *const picture_words[] = {"svg", "png", NULL};
+static const char *const junction_words[] = {"rigid", "elastic", NULL};
+static const char *const section_model_words[] = {"plane_stress",
+                                                  "plane_strain", NULL};
 
 #define OFF(m) offsetof(fz_case, m)
 
@@ -700,6 +703,14 @@ static const char *const output_names[] = {
     "every",       "quantities", "formats", "plots",  "stop_at_yield",
     "shape_points", "shape_every", "variants", "report", NULL};
 
+static const keydef model_keys[] = {
+    {"junctions", K_ENUM, OFF(model.junctions), R_NONE, 0, 0, "junctions",
+     junction_words},
+    {"section", K_ENUM, OFF(model.section), R_NONE, 0, 0, "section model",
+     section_model_words},
+    {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
+static const char *const model_names[] = {"junctions", "section", NULL};
+
 enum {
   S_MATERIAL,
   S_SECTION,
@@ -708,6 +719,7 @@ enum {
   S_SOLVER,
   S_OUTPUT,
   S_BODY2,
+  S_MODEL,
   NSECT
 };
 enum { NKEYMAX = 8 };
@@ -724,16 +736,17 @@ static const sectdef sections[NSECT] = {
     {"drive", drive_keys, drive_names},
     {"solver", solver_keys, solver_names},
     {"output", output_keys, output_names},
-    {"body2", body2_keys, body2_names}};
+    {"body2", body2_keys, body2_names},
+    {"model", model_keys, model_names}};
 
 static const char *const top_names[] = {"flexzoo", "defaults", "cases", NULL};
 static const char *const defaults_names[] = {
     "material", "section", "discretization", "drive", "solver",
-    "output",   "body2",   "loads",          NULL};
+    "output",   "body2",   "loads",          "model", NULL};
 static const char *const case_names[] = {
     "name",  "description", "hinge",  "material", "section", "discretization",
     "drive", "solver",      "output", "body2",    "loads",   "sweep",
-    NULL};
+    "model", NULL};
 /* Index of "loads" and "sweep" in case_names. */
 enum { CASE_LOADS = 10, CASE_SWEEP = 11 };
 static const char *const load_names[] = {"force", "moment", "at", "frame",

@@ -43,6 +43,13 @@
 #define MAX_BREAKS 32
 
 double fz_beam_thickness(const fz_beam *bm, double s0) {
+  if (bm->law_len > 0.0) { /* extended: constant beyond the law's ends */
+    const double s = fmin(bm->law_len, fmax(0.0, s0 - bm->law_off));
+    return bm->thickness_data
+               ? bm->thickness_data(s, bm->law_len, bm->params, bm->user)
+           : bm->thickness ? bm->thickness(s, bm->law_len, bm->params)
+                           : bm->thickness_const;
+  }
   return bm->thickness_data
              ? bm->thickness_data(s0, bm->L, bm->params, bm->user)
          : bm->thickness ? bm->thickness(s0, bm->L, bm->params)
@@ -557,11 +564,12 @@ static int check_thickness(const fz_beam *bm, double s0, fz_error *err) {
 }
 
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
-                 double E, double depth, fz_thickness_data_fn law,
-                 const void *user, double sweep, const fz_discretization *disc,
-                 const fz_beam_break *breaks, int nbreaks,
-                 const double *singular, int nsingular, fz_error *err) {
+                 double E, const fz_beam_shape *sh,
+                 const fz_discretization *disc, const fz_beam_break *breaks,
+                 int nbreaks, const double *singular, int nsingular,
+                 fz_error *err) {
   int n = disc->control_points, p = disc->degree, q = disc->quadrature;
+  const double depth = sh->depth, sweep = sh->sweep;
   gsl_integration_glfixed_table *tab = NULL;
   int i, k, ng, rc = 0;
 
@@ -577,11 +585,26 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->sweep = sweep;
   if (sweep != 0.0) /* the arc over the chord: L = chord (sweep/2) / sin */
     bm->L *= 0.5 * fabs(sweep) / sin(0.5 * fabs(sweep));
+  if ((sh->ext[0] > 0.0 || sh->ext[1] > 0.0) && bm->L > 0.0 &&
+      isfinite(bm->L)) {
+    /* Extended along its own line or arc: the new ends at fractions
+     * -ext0/L and 1 + ext1/L of the old, the arc turning by as much more. */
+    const double L0 = bm->L;
+    double a[2], b[2], t[2];
+    fz_beam_exact_point(bm, -sh->ext[0] / L0, a, t);
+    fz_beam_exact_point(bm, 1.0 + sh->ext[1] / L0, b, t);
+    memcpy(bm->a, a, sizeof a);
+    memcpy(bm->b, b, sizeof b);
+    bm->law_off = sh->ext[0];
+    bm->law_len = L0;
+    bm->L = L0 + sh->ext[0] + sh->ext[1];
+    bm->sweep = sweep * bm->L / L0;
+  }
   bm->thickness = spec->thickness;
   bm->thickness_const = spec->thickness_const;
   bm->params = params;
-  bm->thickness_data = law;
-  bm->user = user;
+  bm->thickness_data = sh->law;
+  bm->user = sh->user;
   bm->E = E;
   bm->depth = depth;
   bm->graded = disc->knots == FZ_KNOTS_GRADED;
@@ -598,11 +621,11 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
     if ((rc = check_thickness(bm, bm->L * i / 1000.0, err)) < 0)
       return rc;
 
-  if (!(fabs(sweep) < 2.0 * M_PI - 1e-6))
+  if (!(fabs(bm->sweep) < 2.0 * M_PI - 1e-6))
     return fz_error_set(err, -1,
                         "spline %s: an arc turning by %g deg (it must turn "
                         "by less than 360 deg)",
-                        bm->label, sweep * 180.0 / M_PI);
+                        bm->label, bm->sweep * 180.0 / M_PI);
   bm->knots = malloc((n + p + 1) * sizeof *bm->knots);
   bm->xi = malloc(n * sizeof *bm->xi);
   bm->P0 = malloc(2 * (size_t)n * sizeof *bm->P0);
@@ -625,8 +648,8 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
                                which keep its metric even: with these,
                                arc-leaf's k(0) was 2.5 times too high at
                                the paper's 6 control points */
-      bm->xi[i] = sweep != 0.0 ? fz_bspline_greville(bm->knots, p, i)
-                               : (double)i / (n - 1);
+      bm->xi[i] = bm->sweep != 0.0 ? fz_bspline_greville(bm->knots, p, i)
+                                   : (double)i / (n - 1);
   }
   if ((rc = reference_points(bm)) < 0) {
     fz_beam_clear(bm);

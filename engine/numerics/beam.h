@@ -35,6 +35,9 @@ typedef struct fz_beam {
    * |p0'| and curvature are the reference, so it is stress-free. */
   double *P0;
   double sweep;
+  /* Elastic junctions: the law is evaluated at s0 - law_off, kept within
+   * [0, law_len], its own length (0: no extension, s0 and L as they are). */
+  double law_off, law_len;
   char label[16];
   fz_thickness_fn thickness; /* NULL: constant */
   double thickness_const;
@@ -75,11 +78,24 @@ typedef struct fz_beam_break {
  * fractions in @p singular (where t' is infinite); uniform knots ignore
  * both. Returns 0 or < 0 with @p err.
  */
+/** What a beam is built from besides its spec: its width over the section
+ * depth, a thickness law with data (or NULL), the angle its arc turns by
+ * (rad, 0: straight), and the lengths (mm) it is extended by at its start
+ * and its end, into the bodies, at its end thicknesses (elastic
+ * junctions). */
+typedef struct fz_beam_shape {
+  double depth;
+  fz_thickness_data_fn law;
+  const void *user;
+  double sweep;
+  double ext[2];
+} fz_beam_shape;
+
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
-                 double E, double depth, fz_thickness_data_fn law, const void *user,
-                 double sweep, const fz_discretization *disc,
-                 const fz_beam_break *breaks, int nbreaks,
-                 const double *singular, int nsingular, fz_error *err);
+                 double E, const fz_beam_shape *sh,
+                 const fz_discretization *disc, const fz_beam_break *breaks,
+                 int nbreaks, const double *singular, int nsingular,
+                 fz_error *err);
 void fz_beam_clear(fz_beam *bm);
 
 /** Thickness (mm) at reference arc length s0 (mm). */
@@ -90,8 +106,7 @@ double fz_beam_fraction(const fz_beam *bm, double u);
 
 /** The exact reference centre line (the chord, or the arc of a pre-curved
  * beam; not its spline) at fraction @p f: point and unit tangent. */
-void fz_beam_exact_point(const fz_beam *bm, double f, double x[2],
-                         double t[2]);
+void fz_beam_exact_point(const fz_beam *bm, double f, double x[2], double t[2]);
 
 /** Parameter u of a reference arc-length fraction in [0, 1]. */
 double fz_beam_u_of_fraction(const fz_beam *bm, double at);

@@ -331,10 +331,71 @@ static fz_constraint *add_con(fz_model *m, int type, const char *what) {
   return c;
 }
 
+/* The thickness law of spline @p i as the plugin gave it, at s0 of its
+ * reference length L0. */
+static double law_at(const fz_builder *b, const fz_model *m, int i, double s0,
+                     double L0) {
+  const fz_spline_spec *s = &b->specs[i];
+  if (b->law[i])
+    return b->law[i](s0, L0, m->params,
+                     b->user[i] ? b->user[i] : b->user_raw[i]);
+  return s->thickness ? s->thickness(s0, L0, m->params) : s->thickness_const;
+}
+
+/* Elastic junctions: each end of spline i clamped to a body is extended
+ * into it by FZ_ROOT_LENGTH times its thickness there (ext[i][0], [1]);
+ * the joins' and breakpoints' fractions are remapped to the longer beam,
+ * a law that is not flat at a lengthened end gets a slope break there,
+ * and an arc's clamp edges turn with its end tangents (rot). */
+static int extend_at_junctions(fz_builder *b, const fz_model *m,
+                               double (*ext)[2], double (*rot)[2]) {
+  for (int i = 0; i < b->nsplines; ++i) {
+    const fz_spline_spec *s = &b->specs[i];
+    double L0 = hypot(s->b[0] - s->a[0], s->b[1] - s->a[1]), L1;
+    if (b->sweep[i] != 0.0)
+      L0 *= 0.5 * fabs(b->sweep[i]) / sin(0.5 * fabs(b->sweep[i]));
+    ext[i][0] = ext[i][1] = rot[i][0] = rot[i][1] = 0.0;
+    for (int k = 0; k < b->nclamps; ++k)
+      if (b->clamps[k].spline == i) {
+        const int e = b->clamps[k].end == FZ_END;
+        const double t = law_at(b, m, i, e ? L0 : 0.0, L0);
+        if (!(isfinite(t) && t > 0.0))
+          return -1; /* (the beam's own check names it) */
+        ext[i][e] = FZ_ROOT_LENGTH * t;
+      }
+    if (ext[i][0] == 0.0 && ext[i][1] == 0.0)
+      continue;
+    L1 = L0 + ext[i][0] + ext[i][1];
+    rot[i][0] = -ext[i][0] * b->sweep[i] / L0;
+    rot[i][1] = ext[i][1] * b->sweep[i] / L0;
+    for (int k = 0; k < b->njoins; ++k) {
+      join_rec *j = &b->joins[k];
+      if (j->s1 == i)
+        j->at1 = (ext[i][0] + j->at1 * L0) / L1;
+      if (j->s2 == i)
+        j->at2 = (ext[i][0] + j->at2 * L0) / L1;
+    }
+    for (int k = 0; k < b->nfeatures; ++k)
+      if (b->features[k].spline == i)
+        b->features[k].at = (ext[i][0] + b->features[k].at * L0) / L1;
+    for (int e = 0; e < 2; ++e) {
+      const double s0 = e ? L0 : 0.0, h = 1e-6 * L0 * (e ? -1.0 : 1.0);
+      const double t0 = law_at(b, m, i, s0, L0),
+                   t1 = law_at(b, m, i, s0 + h, L0);
+      if (ext[i][e] > 0.0 && fabs(t1 - t0) > 1e-12 * t0 &&
+          b->nfeatures < MAX_ITEMS)
+        b->features[b->nfeatures++] =
+            (feature_rec){i, FZ_BREAK_SLOPE, (ext[i][0] + (e ? L0 : 0.0)) / L1};
+    }
+  }
+  return 0;
+}
+
 static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
                           double depth, const fz_discretization *disc,
-                          fz_error *err) {
+                          const fz_model_options *opt, fz_error *err) {
   int i, rc, maxcons;
+  double ext[MAX_SPLINES][2] = {{0}}, rot[MAX_SPLINES][2] = {{0}};
 
   if (b->nsplines == 0)
     return fz_error_set(err, -1, "the plugin built no spline");
@@ -348,6 +409,8 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
   m->user_data = calloc(b->nsplines, sizeof *m->user_data);
   if (!m->beams || !m->off || !m->cons || !m->user_data)
     return fz_error_set(err, -1, "out of memory");
+  if (opt && opt->junctions == FZ_JUNCTIONS_ELASTIC)
+    (void)extend_at_junctions(b, m, ext, rot);
   for (i = 0; i < b->nsplines; ++i) { /* the laws' data live with the model */
     m->user_data[i] = b->user[i];
     b->user[i] = NULL;
@@ -391,11 +454,16 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
           breaks[w - 1].mult = breaks[k].mult;
       nb = w;
     }
-    rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0,
-                      b->depth_factor[i] > 0.0 ? b->depth_factor[i] : 1.0,
-                      b->law[i],
-                      m->user_data[i] ? m->user_data[i] : b->user_raw[i],
-                      b->sweep[i], disc, breaks, nb, singular, ns, err);
+    {
+      const fz_beam_shape sh = {
+          b->depth_factor[i] > 0.0 ? b->depth_factor[i] : 1.0,
+          b->law[i],
+          m->user_data[i] ? m->user_data[i] : b->user_raw[i],
+          b->sweep[i],
+          {ext[i][0], ext[i][1]}};
+      rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0, &sh, disc,
+                        breaks, nb, singular, ns, err);
+    }
     if (rc < 0)
       return rc;
     {
@@ -463,8 +531,12 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
     c = add_con(m, FZ_C_BODY_ORTHO, "clamp edge");
     site_init(m, &c->s1, cl->spline, u, 0);
     c->body = cl->body;
-    c->r[0] = cl->edge[0] / el;
-    c->r[1] = cl->edge[1] / el;
+    {
+      /* (an arc extended into the body: its end tangent has turned) */
+      const double ph = rot[cl->spline][cl->end == FZ_END];
+      c->r[0] = (cos(ph) * cl->edge[0] - sin(ph) * cl->edge[1]) / el;
+      c->r[1] = (sin(ph) * cl->edge[0] + cos(ph) * cl->edge[1]) / el;
+    }
     site_ref_tangent(m, &c->s1, t);
     if (fabs(t[0] * c->r[0] + t[1] * c->r[1]) > 1e-9 * hypot(t[0], t[1]))
       return fz_error_set(err, -1,
@@ -538,6 +610,15 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
 fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
                        const fz_material *mat, double depth,
                        const fz_discretization *disc, fz_error *err) {
+  return fz_model_new_opts(type, params, mat, depth, disc, NULL, err);
+}
+
+fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
+                            const fz_material *mat_given, double depth,
+                            const fz_discretization *disc,
+                            const fz_model_options *opt, fz_error *err) {
+  fz_material plane_strain;
+  const fz_material *mat = mat_given;
   fz_builder *b;
   fz_model *m;
   int rc;
@@ -548,6 +629,12 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
   if (!type || !type->build || !mat || !disc) {
     fz_error_set(err, -1, "fz_model_new: missing argument");
     return NULL;
+  }
+  if (opt && opt->section == FZ_SECTION_PLANE_STRAIN) {
+    /* A deep section: the in-plane modulus E / (1 - nu^2). */
+    plane_strain = *mat;
+    plane_strain.E = mat->E / (1.0 - mat->nu * mat->nu);
+    mat = &plane_strain;
   }
   if (!(mat->E > 0.0 && isfinite(mat->E)) ||
       !(depth > 0.0 && isfinite(depth))) {
@@ -613,7 +700,7 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
     fz_model_free(m);
     return NULL;
   }
-  rc = model_finalize(m, b, mat, depth, disc, err);
+  rc = model_finalize(m, b, mat, depth, disc, opt, err);
   rc = rc < 0 ? rc : fz_model_check(m, err);
   builder_free(b);
   if (rc < 0) {

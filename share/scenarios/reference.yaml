@@ -169,6 +169,16 @@ defaults:
     # mass: 1.2e-5    # t, >= 0; overrides density * width * height * depth
     # inertia: 2.4e-2 # t mm^2 about the frame origin, >= 0; overrides
                       # mass (width^2 + height^2) / 12
+  model:              # how the beams stand for the real, one-piece hinge
+    junctions: rigid  # rigid: beams clamped in rigid bodies (the paper) |
+                      # elastic: the bodies are of the beams' material, each
+                      # clamped end turns at its root as if 0.42 t longer
+                      # (2-D FE of leaves in blocks: within 0.5 % for t/L up
+                      # to 0.25, where rigid clamps are 2-22 % too stiff)
+                      # (default rigid)
+    section: plane_stress  # plane_stress: E (a thin part, the paper) |
+                      # plane_strain: E / (1 - nu^2) (a part much deeper
+                      # than sqrt(rho t)) (default plane_stress)
 
   # Constant loads on body 2 (default: none), a list; a case's list replaces
   # the defaults' whole. Each is a force or a moment:

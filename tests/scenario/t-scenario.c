@@ -114,18 +114,19 @@ static void test_share(void) {
     tap_rel(c->output.every_deg, 1, 0, "paper every");
     tap_ok(c->output.quantities == (0x3fu | FZ_Q_SHAPE) &&
                c->output.shape_for_report && c->output.report &&
-               c->output.shape_every_deg == 2.0 &&
-               c->output.shape_points == 21,
+               c->output.shape_every_deg == 2.0 && c->output.shape_points == 21,
            "paper quantities: the six, and the shape for the report (every "
            "2 deg, 21 points; %#x)",
            c->output.quantities);
     tap_ok(c->output.formats == (FZ_FMT_CSV | FZ_FMT_JSON) &&
                c->output.plots == 1,
            "paper formats csv|json, plots [svg] (the SVG only)");
-    tap_ok(c->mark.line == 34 && c->mark.col == 5 &&
-               c->plugin_mark.line == 35 && c->plugin_mark.col == 21,
-           "paper case 2 marks %u:%u, plugin %u:%u", c->mark.line, c->mark.col,
-           c->plugin_mark.line, c->plugin_mark.col);
+    tap_ok(c->mark.line == 35 && c->mark.col == 5 &&
+               c->plugin_mark.line == 36 && c->plugin_mark.col == 21 &&
+               c->model.junctions == FZ_JUNCTIONS_RIGID &&
+               c->model.section == FZ_SECTION_PLANE_STRESS,
+           "paper case 2 marks %u:%u, plugin %u:%u, the paper's model",
+           c->mark.line, c->mark.col, c->plugin_mark.line, c->plugin_mark.col);
   }
   fz_scenario_free(s);
 
@@ -178,8 +179,8 @@ static void test_share(void) {
     {
       static const char plain[] =
           "flexzoo: 1\ncases:\n  - {name: leaf, hinge: {plugin: leaf}}\n";
-      fz_scenario *p = fz_scenario_parse("plain.yaml", plain,
-                                         sizeof plain - 1, &err);
+      fz_scenario *p =
+          fz_scenario_parse("plain.yaml", plain, sizeof plain - 1, &err);
       if (p) {
         d.disc = p->cases[0].disc;
         fz_scenario_free(p);
@@ -567,6 +568,13 @@ static void test_range_errors(void) {
                   "unknown knots value 'random' (expected one of: uniform, "
                   "graded)",
                   "unknown knots");
+  expect_case_err("    model: {junctions: elastik}\n", "t.yaml:5:24: ",
+                  "unknown junctions 'elastik' (did you mean 'elastic'?)",
+                  "unknown junctions");
+  expect_case_err("    model: {section: plane}\n", "t.yaml:5:22: ",
+                  "unknown section model 'plane'", "unknown section model");
+  expect_case_err("    model: {notch: beam}\n", "t.yaml:5:13: ",
+                  "unknown key 'notch'", "model.notch is not (yet) a key");
 }
 
 static void test_name_errors(void) {
@@ -1033,7 +1041,7 @@ static void test_all_errors(void) {
 }
 
 int main(void) {
-  tap_plan(164 + 32);
+  tap_plan(164 + 35);
   test_all_errors();
   test_share();
   test_defaults();

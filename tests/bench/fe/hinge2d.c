@@ -1,0 +1,489 @@
+/* hinge2d: 2-D plane-stress finite elements of a monolithic hinge with
+ * CalculiX, for the validation of the beam model (issue 19; recipes in
+ * ../../../../shared/PEERS.md). Writes a ccx deck of a structured CPE8 mesh,
+ * runs ccx, reads the reaction forces and prints the small-angle stiffness
+ * against the beam model's exact one.
+ *
+ *   hinge2d leaf L t BODIES [refine] [nu]          a leaf, L long, t thick
+ *   hinge2d circular R t BODIES [refine] [nu]      a circular notch, gap 2R,
+ *                                                  neck t, blank t + 2R
+ *   hinge2d elliptical a b t BODIES [refine] [nu]  semi-axes a (along), b
+ *   hinge2d fillet L t r BODIES [refine] [nu]      a leaf with fillets r
+ *
+ * bodies: rigid (the ends clamped in rigid bodies) or elastic (one piece:
+ * blocks of the hinge's material, a gap wide, the notch's blank or the
+ * gap high for the leaf, their far faces clamped or driven). refine
+ * (default 1) divides every element size. Plane stress exactly: CPE8 with
+ * E' = E (1 + 2 nu) / (1 + nu)^2 and nu' = nu / (1 + nu) (ccx's CPS8 are
+ * a layer of bricks, too stiff). Body 1's far face is fixed, body 2's
+ * tied to a reference node turned by 1e-4 rad, free to translate; the
+ * torque is the moment of body 1's reactions about the hinge's centre.
+ * E = 20000 MPa, depth 1 mm (the stiffness scales with both).
+ *
+ * Output, one line: the shape, bodies, refine, nu, elements, k_fe, k_beam
+ * (N mm/rad: the beam model's exact stiffness, 1 / int 12 dx / (E t^3)),
+ * and k_fe / k_beam - 1. Environment: CCX (default ccx), HINGE2D_DIR
+ * (where the deck goes; default .). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define E_MOD 20000.0
+#define THETA 1e-4
+/* ccx 2.20 rejects elements with a corner within ~1e-3 mm of an axis
+ * (PEERS.md): the mesh is shifted. */
+#define X0 1000.0
+#define Y0 1000.0
+
+typedef struct node {
+  double x, y;
+  int id; /* after merging */
+} node;
+
+typedef struct mesh {
+  node *n;
+  int nn, cap;
+  int (*el)[8];
+  int ne, ecap;
+} mesh;
+
+static int add_node(mesh *m, double x, double y) {
+  if (m->nn == m->cap) {
+    m->cap = m->cap ? 2 * m->cap : 4096;
+    m->n = realloc(m->n, (size_t)m->cap * sizeof *m->n);
+    if (!m->n)
+      exit(1);
+  }
+  m->n[m->nn].x = x;
+  m->n[m->nn].y = y;
+  m->n[m->nn].id = m->nn;
+  return m->nn++;
+}
+
+/* A structured block of quad8 elements on the grid of half-steps
+ * xs[0..2nx] x (the y of column i, row j) from @p y. */
+static void block(mesh *m, int nx, int ny, const double *xs,
+                  double (*y)(double x, double eta, const void *ctx),
+                  const double *etas, const void *ctx) {
+  int *id = malloc((size_t)(2 * nx + 1) * (2 * ny + 1) * sizeof *id);
+  for (int i = 0; i <= 2 * nx; ++i)
+    for (int j = 0; j <= 2 * ny; ++j) {
+      id[i * (2 * ny + 1) + j] = -1;
+      if (i % 2 && j % 2)
+        continue; /* quad8: no centre node */
+      id[i * (2 * ny + 1) + j] = add_node(m, xs[i], y(xs[i], etas[j], ctx));
+    }
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      int *e;
+      const int a = 2 * i, b = 2 * j, w = 2 * ny + 1;
+      if (m->ne == m->ecap) {
+        m->ecap = m->ecap ? 2 * m->ecap : 4096;
+        m->el = realloc(m->el, (size_t)m->ecap * sizeof *m->el);
+        if (!m->el)
+          exit(1);
+      }
+      e = m->el[m->ne++];
+      /* counter-clockwise corners, then the mid-sides 12, 23, 34, 41 */
+      e[0] = id[a * w + b];
+      e[1] = id[(a + 2) * w + b];
+      e[2] = id[(a + 2) * w + b + 2];
+      e[3] = id[a * w + b + 2];
+      e[4] = id[(a + 1) * w + b];
+      e[5] = id[(a + 2) * w + b + 1];
+      e[6] = id[(a + 1) * w + b + 2];
+      e[7] = id[a * w + b + 1];
+    }
+  free(id);
+}
+
+static int cmp_xy(const void *pa, const void *pb) {
+  const node *a = *(node *const *)pa, *b = *(node *const *)pb;
+  if (a->x != b->x)
+    return a->x < b->x ? -1 : 1;
+  return (a->y > b->y) - (a->y < b->y);
+}
+
+/* Merge coinciding nodes (the blocks' shared faces). */
+static void merge(mesh *m, double tol) {
+  node **s = malloc((size_t)m->nn * sizeof *s);
+  for (int i = 0; i < m->nn; ++i) {
+    /* snap to the tolerance so that equal points sort together */
+    m->n[i].x = tol * round(m->n[i].x / tol);
+    m->n[i].y = tol * round(m->n[i].y / tol);
+    s[i] = &m->n[i];
+  }
+  qsort(s, (size_t)m->nn, sizeof *s, cmp_xy);
+  for (int i = 1; i < m->nn; ++i)
+    if (s[i]->x == s[i - 1]->x && s[i]->y == s[i - 1]->y)
+      s[i]->id = s[i - 1]->id;
+  free(s);
+}
+
+/* ---- geometry --------------------------------------------------------- */
+
+enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET };
+
+typedef struct geo {
+  int kind;
+  double R, t, L, H; /* half-length of the profile (R for the notches,
+                        L/2 for a fillet), neck; leaf length; body height */
+  double a, b;       /* elliptical semi-axes; fillet: b = its radius */
+} geo;
+
+/* Half-height of the profile at x (|x| <= R): circle, ellipse, or a flat
+ * with quarter-circle fillets of radius b at both ends. */
+static double notch_h(const geo *g, double x) {
+  double d, u;
+  switch (g->kind) {
+  case K_ELLIPTICAL:
+    u = x / g->a;
+    d = 1.0 - u * u;
+    return 0.5 * g->t + g->b * (1.0 - sqrt(d > 0.0 ? d : 0.0));
+  case K_FILLET:
+    u = g->R - fabs(x); /* distance from the body */
+    if (u >= g->b)
+      return 0.5 * g->t;
+    d = g->b * g->b - (g->b - u) * (g->b - u);
+    return 0.5 * g->t + g->b - sqrt(d > 0.0 ? d : 0.0);
+  default:
+    d = g->R * g->R - x * x;
+    return 0.5 * g->t + g->R - sqrt(d > 0.0 ? d : 0.0);
+  }
+}
+
+/* The beam model's compliance per unit E b, 12 int dx / (2h)^3, by
+ * adaptive Simpson (the profile is smooth inside, its slope infinite at a
+ * notch's ends, where 1/t^3 is bounded). */
+static double inv_t3(const geo *g, double x) {
+  const double t = 2.0 * notch_h(g, x);
+  return 12.0 / (t * t * t);
+}
+static double simpson(const geo *g, double a, double b, double fa, double fm,
+                      double fb, double whole, double tol, int depth) {
+  const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+  const double flm = inv_t3(g, lm), frm = inv_t3(g, rm);
+  const double left = (m - a) / 6 * (fa + 4 * flm + fm),
+               right = (b - m) / 6 * (fm + 4 * frm + fb);
+  if (depth > 40 || fabs(left + right - whole) <= 15 * tol)
+    return left + right + (left + right - whole) / 15;
+  return simpson(g, a, m, fa, flm, fm, left, tol / 2, depth + 1) +
+         simpson(g, m, b, fm, frm, fb, right, tol / 2, depth + 1);
+}
+static double beam_compliance(const geo *g) {
+  double sum = 0.0;
+  const int pieces = 64; /* also splits at a fillet's ends */
+  for (int i = 0; i < pieces; ++i) {
+    double a = -g->R + 2 * g->R * i / pieces, b = a + 2 * g->R / pieces;
+    const double fa = inv_t3(g, a), fb = inv_t3(g, b),
+                 fm = inv_t3(g, 0.5 * (a + b));
+    sum += simpson(g, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb),
+                   1e-15, 0);
+  }
+  return sum;
+}
+
+static double y_notch(double x, double eta, const void *ctx) {
+  return eta * notch_h(ctx, x);
+}
+static double y_flat(double x, double eta, const void *ctx) {
+  (void)x;
+  return eta * ((const geo *)ctx)->H * 0.5;
+}
+
+/* Stations from a to b, first step h0 growing by @p growth up to hmax,
+ * as half-steps (2n + 1 values); returns n. */
+static int stations(double a, double b, double h0, double growth, double hmax,
+                    double *xs, int cap) {
+  double x = a, h = h0;
+  int n = 0;
+  double pts[4096];
+  pts[0] = a;
+  while (x < b && n < 4000) {
+    x += h;
+    h = fmin(h * growth, hmax);
+    pts[++n] = x;
+  }
+  /* stretch to end exactly at b */
+  for (int i = 1; i <= n; ++i)
+    pts[i] = a + (pts[i] - a) * (b - a) / (pts[n] - a);
+  if (2 * n + 1 > cap)
+    exit(2);
+  for (int i = 0; i < n; ++i) {
+    xs[2 * i] = pts[i];
+    xs[2 * i + 1] = 0.5 * (pts[i] + pts[i + 1]);
+  }
+  xs[2 * n] = pts[n];
+  return n;
+}
+
+/* The notch's stations from -R to R: steps of c h(x), h the half-height,
+ * finest at the neck. */
+static int notch_stations(const geo *g, double c, double *xs, int cap) {
+  double pts[8192];
+  int n = 0, k;
+  double x = 0.0;
+  pts[0] = 0.0;
+  while (x < g->R && n < 4000) {
+    x = fmin(g->R, x + c * notch_h(g, x));
+    pts[++n] = x;
+    if (g->R - x < 0.3 * c * notch_h(g, x) && x < g->R)
+      pts[n] = x = g->R;
+  }
+  /* mirrored: -R .. R */
+  k = 0;
+  if (4 * n + 1 > cap)
+    exit(2);
+  for (int i = n; i > 0; --i) {
+    xs[k++] = -pts[i];
+    xs[k++] = -0.5 * (pts[i] + pts[i - 1]);
+  }
+  for (int i = 0; i < n; ++i) {
+    xs[k++] = pts[i];
+    xs[k++] = 0.5 * (pts[i] + pts[i + 1]);
+  }
+  xs[k++] = pts[n];
+  return 2 * n;
+}
+
+int main(int argc, char **argv) {
+  const char *kind = argc > 1 ? argv[1] : "";
+  const char *ccx = getenv("CCX") ? getenv("CCX") : "ccx";
+  const char *dir = getenv("HINGE2D_DIR") ? getenv("HINGE2D_DIR") : ".";
+  geo g = {0};
+  int elastic, refine, ny, np, at;
+  double nu, k_beam, xl, xr;
+  static double xs[20000], etas[2000];
+  mesh m = {0};
+  char path[512], cmd[1200], shape[160];
+  FILE *f;
+  g.kind = strcmp(kind, "leaf") == 0         ? K_LEAF
+           : strcmp(kind, "circular") == 0   ? K_CIRCULAR
+           : strcmp(kind, "elliptical") == 0 ? K_ELLIPTICAL
+           : strcmp(kind, "fillet") == 0     ? K_FILLET
+                                             : -1;
+  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET ? 3 : 2;
+  if (g.kind < 0 || argc < 3 + np) {
+    fprintf(stderr,
+            "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
+            "fillet L t r,  then rigid|elastic [refine] [nu]\n");
+    return 2;
+  }
+  at = 2 + np;
+  elastic = strcmp(argv[at], "elastic") == 0;
+  refine = argc > at + 1 ? atoi(argv[at + 1]) : 1;
+  nu = argc > at + 2 ? atof(argv[at + 2]) : 0.3;
+  if (refine < 1)
+    refine = 1;
+  switch (g.kind) {
+  case K_LEAF:
+    g.L = atof(argv[2]);
+    g.t = atof(argv[3]);
+    snprintf(shape, sizeof shape, "L %g t %g", g.L, g.t);
+    break;
+  case K_CIRCULAR:
+    g.R = atof(argv[2]);
+    g.t = atof(argv[3]);
+    snprintf(shape, sizeof shape, "R %g t %g", g.R, g.t);
+    break;
+  case K_ELLIPTICAL:
+    g.R = g.a = atof(argv[2]);
+    g.b = atof(argv[3]);
+    g.t = atof(argv[4]);
+    snprintf(shape, sizeof shape, "a %g b %g t %g", g.a, g.b, g.t);
+    break;
+  default:
+    g.R = 0.5 * atof(argv[2]);
+    g.t = atof(argv[3]);
+    g.b = atof(argv[4]);
+    snprintf(shape, sizeof shape, "L %g t %g r %g", 2 * g.R, g.t, g.b);
+    break;
+  }
+  ny = 8 * refine; /* elements across the thickness */
+  for (int j = 0; j <= 2 * ny; ++j)
+    etas[j] = -1.0 + (double)j / ny;
+  if (g.kind != K_LEAF) {
+    int nx;
+    nx = notch_stations(&g, 0.5 / refine, xs, 20000);
+    block(&m, nx, ny, xs, y_notch, etas, &g);
+    xl = -g.R;
+    xr = g.R;
+    g.H = 2.0 * notch_h(&g, g.R); /* the blank */
+    k_beam = E_MOD / beam_compliance(&g);
+    if (g.kind == K_CIRCULAR) {
+      /* Paros and Weisbord's full formula, the same integral in closed
+       * form: a check of the quadrature. */
+      const double be = g.t / (2 * g.R), gg = 2 * be + be * be;
+      const double c = 1.5 / (g.R * g.R) / gg *
+                       ((3 + 4 * be + 2 * be * be) / ((1 + be) * gg) +
+                        6 * (1 + be) / pow(gg, 1.5) *
+                            atan(sqrt((2 + be) / be)));
+      if (fabs(E_MOD / c / k_beam - 1) > 1e-9)
+        fprintf(stderr, "hinge2d: quadrature %.12g, Paros-Weisbord %.12g\n",
+                k_beam, E_MOD / c);
+    }
+    if (elastic) { /* blocks the blank's height, the profile long, each side */
+      const double W = 2.0 * g.R;
+      int nb = stations(g.R, g.R + W, xs[2 * nx] - xs[2 * nx - 2], 1.3,
+                        g.H / (2.0 * ny) * 4, xs, 20000);
+      block(&m, nb, ny, xs, y_flat, etas, &g);
+      for (int i = 0; i <= 2 * nb; ++i)
+        xs[i] = -xs[i];
+      /* (mirrored stations run right to left: reverse them) */
+      for (int i = 0; i < nb; ++i) {
+        double tmp = xs[i];
+        xs[i] = xs[2 * nb - i];
+        xs[2 * nb - i] = tmp;
+      }
+      block(&m, nb, ny, xs, y_flat, etas, &g);
+      xl = -g.R - W;
+      xr = g.R + W;
+    }
+  } else {
+    int nx;
+    g.H = g.t; /* the leaf's own half-heights first */
+    nx = stations(-0.5 * g.L, 0.5 * g.L, g.t / (2.0 * refine), 1.0,
+                  g.t / (2.0 * refine), xs, 20000);
+    block(&m, nx, ny, xs, y_flat, etas, &g);
+    xl = -0.5 * g.L;
+    xr = 0.5 * g.L;
+    k_beam = E_MOD * g.t * g.t * g.t / 12.0 / g.L;
+    if (elastic) {
+      /* Blocks L wide and L high: y rows through the leaf's, then graded
+       * out to +-L/2; x graded from the leaf's end. */
+      const double W = g.L, Hb = g.L;
+      double yb[4000];
+      int nyb = 0;
+      {
+        double up[2000];
+        int nu_ = stations(0.5 * g.t, 0.5 * Hb, g.t / ny, 1.25, Hb / 8, up,
+                           2000);
+        /* rows: -Hb/2 .. -t/2 (mirrored), the leaf's, t/2 .. Hb/2 */
+        for (int j = 2 * nu_; j > 0; --j)
+          yb[nyb++] = -up[j];
+        for (int j = 0; j < 2 * ny; ++j)
+          yb[nyb++] = 0.5 * g.t * etas[j];
+        for (int j = 0; j <= 2 * nu_; ++j)
+          yb[nyb++] = up[j];
+      }
+      {
+        const int nyr = (nyb - 1) / 2;
+        geo gb = g;
+        double etab[4000];
+        int nb;
+        gb.H = 2.0; /* y_flat(eta) = eta: the rows are the y themselves */
+        for (int j = 0; j < nyb; ++j)
+          etab[j] = yb[j];
+        nb = stations(0.5 * g.L, 0.5 * g.L + W, g.t / (2.0 * refine), 1.2,
+                      W / 8, xs, 20000);
+        block(&m, nb, nyr, xs, y_flat, etab, &gb);
+        for (int i = 0; i <= 2 * nb; ++i)
+          xs[i] = -xs[i];
+        for (int i = 0; i < nb; ++i) {
+          double tmp = xs[i];
+          xs[i] = xs[2 * nb - i];
+          xs[2 * nb - i] = tmp;
+        }
+        block(&m, nb, nyr, xs, y_flat, etab, &gb);
+      }
+      xl = -0.5 * g.L - W;
+      xr = 0.5 * g.L + W;
+    }
+  }
+  merge(&m, 1e-9 * (g.R + g.L + g.t));
+
+  snprintf(path, sizeof path, "%s/hinge2d.inp", dir);
+  f = fopen(path, "w");
+  if (!f)
+    return 1;
+  fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n*NODE\n", kind, shape,
+          elastic ? "elastic" : "rigid", refine, nu);
+  {
+    /* only the merged representatives, each once */
+    for (int i = 0; i < m.nn; ++i)
+      if (m.n[i].id == i)
+        fprintf(f, "%d, %.15g, %.15g\n", i + 1, X0 + m.n[i].x, Y0 + m.n[i].y);
+    fprintf(f, "%d, %.15g, %.15g\n", m.nn + 1, X0 + xr, Y0); /* REF */
+    fprintf(f, "%d, %.15g, %.15g\n", m.nn + 2, X0 + xr, Y0); /* ROT */
+  }
+  fprintf(f, "*ELEMENT, TYPE=CPE8, ELSET=EALL\n");
+  for (int e = 0; e < m.ne; ++e) {
+    fprintf(f, "%d", e + 1);
+    for (int k = 0; k < 8; ++k)
+      fprintf(f, ", %d", m.n[m.el[e][k]].id + 1);
+    fputc('\n', f);
+  }
+  {
+    const double tol = 1e-7 * (g.R + g.L + g.t);
+    int c = 0;
+    fprintf(f, "*NSET, NSET=FIX\n");
+    for (int i = 0; i < m.nn; ++i)
+      if (m.n[i].id == i && fabs(m.n[i].x - xl) < tol)
+        fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+    fprintf(f, "\n*NSET, NSET=TIE\n");
+    c = 0;
+    for (int i = 0; i < m.nn; ++i)
+      if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
+        fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+    fputc('\n', f);
+  }
+  fprintf(f,
+          "*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
+          "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n1.\n"
+          "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
+          "*BOUNDARY\nFIX, 1, 2, 0.\n%d, 3, 3, 0.\n%d, 1, 2, 0.\n"
+          "%d, 3, 3, %.17g\n"
+          "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n*END STEP\n",
+          E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)), nu / (1 + nu),
+          m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2, m.nn + 2, THETA);
+  fclose(f);
+
+  snprintf(cmd, sizeof cmd, "cd '%s' && %s hinge2d >hinge2d.log 2>&1", dir,
+           ccx);
+  if (system(cmd) != 0) {
+    fprintf(stderr, "hinge2d: ccx failed (see %s/hinge2d.log)\n", dir);
+    return 1;
+  }
+  /* The moment of body 1's reactions about the centre (X0, Y0). */
+  snprintf(path, sizeof path, "%s/hinge2d.dat", dir);
+  f = fopen(path, "r");
+  if (!f)
+    return 1;
+  {
+    char line[512];
+    double M = 0.0, Fx = 0.0, Fy = 0.0;
+    int in = 0, rows = 0;
+    while (fgets(line, sizeof line, f)) {
+      int id;
+      double fx, fy, fz;
+      if (strstr(line, "forces (fx,fy,fz)")) {
+        in = 1;
+        continue;
+      }
+      if (in && sscanf(line, "%d %lf %lf %lf", &id, &fx, &fy, &fz) == 4 &&
+          id >= 1 && id <= m.nn) {
+        const double x = m.n[id - 1].x, y = m.n[id - 1].y;
+        M += x * fy - y * fx;
+        Fx += fx;
+        Fy += fy;
+        ++rows;
+      }
+    }
+    fclose(f);
+    if (rows == 0) {
+      fprintf(stderr, "hinge2d: no reactions in %s\n", path);
+      return 1;
+    }
+    {
+      const double k_fe = fabs(M) / THETA;
+      printf("%s %s %s refine %d nu %g elements %d k_fe %.10g k_beam %.10g "
+             "rel %+.6f\n",
+             kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,
+             k_fe, k_beam, k_fe / k_beam - 1.0);
+      (void)Fx;
+      (void)Fy;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,180 @@
+/* The model against the one-piece hinge (issue 19, DESIGN.md 6.5), the
+ * parts that are done: `model: {junctions, section}`.
+ *
+ * - The paper's model stated explicitly (`junctions: rigid, section:
+ *   plane_stress`) is the default's, row for row.
+ * - Elastic junctions: every clamped end lengthened by FZ_ROOT_LENGTH t,
+ *   so a leaf's stiffness is EI / (L + 2 FZ_ROOT_LENGTH t) exactly (the
+ *   pure-moment solution of the longer beam), tending to EI/L as t/L -> 0,
+ *   continuous and monotonic in t/L; a notch's ends are thick, so it
+ *   hardly changes.
+ * - Against 2-D plane-stress finite elements of leaves built into blocks
+ *   of their own material (a stored table: our bench,
+ *   tests/bench/fe/hinge2d, CalculiX CPE8, `hinge2d leaf L 1 elastic 6`,
+ *   RESULTS.md "Issue 19"): within 1 % for t/L = 0.025 to 0.25, where the
+ *   beam model with rigid clamps is 2 % to 18 % too stiff.
+ * - Plane strain: E / (1 - nu^2) for E, exactly. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <flexzoo/flexzoo.h>
+
+#include "../caserun.h"
+#include "../tap.h"
+
+#define E 20000.0
+
+static fz_registry *reg;
+
+/* k(0) and T(30 deg) of @p hinge with the model mapping @p model ("" for
+ * none). */
+static int run(const char *hinge, const char *model, double *k0, double *t30,
+               double *z30) {
+  char yaml[1024];
+  case_run r;
+  int ok;
+  snprintf(yaml, sizeof yaml,
+           "flexzoo: 1\n"
+           "cases:\n"
+           "  - name: f\n"
+           "    hinge: %s\n"
+           "    material: {E: 20000, nu: 0.3}\n"
+           "    discretization: {accuracy: 1e-10}\n"
+           "    drive: {from: 0, to: 30}\n"
+           "    solver: {tolerance: 1e-12}\n"
+           "    output: {every: 30, quantities: [torque, stiffness, "
+           "reference_point]}\n"
+           "%s%s%s",
+           hinge, *model ? "    model: " : "", model, *model ? "\n" : "");
+  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
+  ok = r.ok && r.res.nsamples == 2;
+  if (ok) {
+    *k0 = case_run_slot(&r, 0, FZ_Q_STIFFNESS)[0];
+    *t30 = case_run_slot(&r, 1, FZ_Q_TORQUE)[0];
+    if (z30)
+      memcpy(z30, case_run_slot(&r, 1, FZ_Q_REFERENCE_POINT), 2 * sizeof *z30);
+  }
+  case_run_free(&r);
+  return ok ? 0 : -1;
+}
+
+static void paper_model(void) {
+  static const char *hinges[] = {"{plugin: circular}", "{plugin: solid-cross}",
+                                 "{plugin: butterfly}"};
+  for (size_t i = 0; i < sizeof hinges / sizeof hinges[0]; ++i) {
+    double k1, t1, z1[2], k2, t2, z2[2];
+    const int rc = run(hinges[i], "", &k1, &t1, z1) |
+                   run(hinges[i], "{junctions: rigid, section: plane_stress}",
+                       &k2, &t2, z2);
+    tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] && z1[1] == z2[1],
+           "%s: the paper's model stated explicitly is the default's, to the "
+           "bit (k(0) %.10g N mm/rad)",
+           hinges[i], k1);
+  }
+}
+
+static void leaf_junctions(void) {
+  static const double tl[] = {0.25, 0.1, 0.05, 0.02, 0.01, 0.001};
+  const double L = 20;
+  double prev = 0, worst = 0;
+  int mono = 1, ok = 1;
+  for (size_t i = 0; i < sizeof tl / sizeof tl[0]; ++i) {
+    const double t = tl[i] * L, EI = E * t * t * t / 12;
+    const double want = EI / (L + 2 * FZ_ROOT_LENGTH * t);
+    double k0, t30;
+    char hinge[128];
+    snprintf(hinge, sizeof hinge,
+             "{plugin: leaf, params: {gap: %g, thickness: %.17g}}", L, t);
+    if (run(hinge, "{junctions: elastic}", &k0, &t30, NULL) < 0) {
+      ok = 0;
+      continue;
+    }
+    /* Under a pure moment the lengthened beam is exact: k and T/theta. */
+    worst = fmax(worst,
+                 fmax(fabs(k0 / want - 1), fabs(t30 / (M_PI / 6) / want - 1)));
+    if (i > 0 && !(k0 * L / EI > prev))
+      mono = 0;
+    prev = k0 * L / EI;
+  }
+  /* (1e-8: at t/L = 0.001 the axial stiffness is 1.2e7 times the
+   * bending one) */
+  tap_ok(ok && worst < 1e-8,
+         "leaf, elastic junctions: k = EI / (L + 2 x %.2f t) at t/L = 0.25 "
+         "to 0.001 (k(0) and T/theta at 30 deg) to %.1g",
+         FZ_ROOT_LENGTH, worst);
+  tap_ok(ok && mono && fabs(prev - 1) < 2.5 * FZ_ROOT_LENGTH * 1e-3,
+         "leaf, elastic junctions: k L / EI rises monotonically as t/L falls "
+         "and tends to 1 (%.6f at t/L = 0.001)",
+         prev);
+}
+
+/* 2-D plane-stress FE of a leaf (t = 1 mm, depth 1 mm, E = 20000 MPa,
+ * nu = 0.3) built into blocks L wide and L high of its material, far faces
+ * clamped and driven: `hinge2d leaf L 1 elastic 6` (ccx 2.20, CPE8 with
+ * the plane-stress constants), N mm/rad. Extrapolated in the mesh the
+ * values are 0.05 % (t/L = 0.025) to 0.4 % (0.25) lower: the corner's
+ * singularity converges slowly. */
+static void leaf_fe(void) {
+  static const struct {
+    double L, k_fe;
+  } fe[] = {{40, 40.82603588},
+            {20, 80.03328971},
+            {10, 153.9027344},
+            {4, 342.7024464}};
+  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
+    const double EI = E / 12;
+    double k0, t30, kr, tr;
+    char hinge[128];
+    int rc;
+    snprintf(hinge, sizeof hinge,
+             "{plugin: leaf, params: {gap: %g, thickness: 1}}", fe[i].L);
+    rc = run(hinge, "{junctions: elastic}", &k0, &t30, NULL) |
+         run(hinge, "{junctions: rigid}", &kr, &tr, NULL);
+    tap_ok(rc == 0 && fabs(k0 / fe[i].k_fe - 1) < 0.01,
+           "leaf t/L = %g one piece with its bodies: elastic junctions %.6g "
+           "N mm/rad, plane-stress FE %.6g (%+.2f %%); rigid clamps %+.1f %% "
+           "(EI/L = %.6g)",
+           1 / fe[i].L, k0, fe[i].k_fe, 100 * (k0 / fe[i].k_fe - 1),
+           100 * (kr / fe[i].k_fe - 1), EI / fe[i].L);
+  }
+}
+
+static void notch_junctions(void) {
+  double kr, tr, ke, te;
+  const int rc =
+      run("{plugin: circular}", "{junctions: rigid}", &kr, &tr, NULL) |
+      run("{plugin: circular}", "{junctions: elastic}", &ke, &te, NULL);
+  /* Its ends are the 102 mm blank: 0.42 x 102 mm more of it is little
+   * next to the 2 mm neck (compliance 2 x 43 / 102^3 against the neck's
+   * integral, 5e-5). */
+  tap_ok(rc == 0 && ke < kr && kr / ke - 1 < 1e-4,
+         "circular (the paper's): elastic junctions change k(0) by %.1e "
+         "(its thick ends)",
+         ke / kr - 1);
+}
+
+static void plane_strain(void) {
+  double k1, t1, k2, t2;
+  const int rc =
+      run("{plugin: solid-cross}", "{section: plane_stress}", &k1, &t1, NULL) |
+      run("{plugin: solid-cross}", "{section: plane_strain}", &k2, &t2, NULL);
+  tap_ok(rc == 0 && fabs(k2 / k1 * (1 - 0.3 * 0.3) - 1) < 1e-12 &&
+             fabs(t2 / t1 * (1 - 0.3 * 0.3) - 1) < 1e-12,
+         "solid-cross: plane strain is E / (1 - nu^2) for E (k(0) %.10g "
+         "against %.10g N mm/rad)",
+         k2, k1);
+}
+
+int main(void) {
+  if (!(reg = case_run_registry()))
+    return tap_done();
+  paper_model();
+  leaf_junctions();
+  leaf_fe();
+  notch_junctions();
+  plane_strain();
+  fz_registry_free(reg);
+  tap_plan(tap_count_);
+  return tap_done();
+}
