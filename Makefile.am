@@ -546,8 +546,10 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
 # The beam model against 2-D plane-stress FE of the one-piece hinge
-# (issue 19; needs ccx, Debian calculix-ccx), about 2 minutes.
-bench-fe: tests/bench/fe/hinge2d$(EXEEXT)
+# (issue 19; needs ccx, Debian calculix-ccx), about 3 minutes.
+bench-fe: tests/bench/fe/hinge2d$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \
 	HINGE2D='$(abs_top_builddir)/tests/bench/fe/hinge2d$(EXEEXT)' \
 	  $(SHELL) $(srcdir)/tests/bench/fe/run-fe.sh \
 	  $(abs_top_builddir)/tests/bench/results

@@ -315,11 +315,15 @@ static int on_point(const fz_path_point *pt, void *ctx) {
 /* A beam outside slender-beam theory. For a section of (nearly) constant
  * thickness the measure is t/L, beyond 0.1; for a notch it is the neck's
  * thickness over the root radius of its profile, rho = 2 / t''(neck) (R for a
- * circle, a^2/b for an ellipse): t/L of a notch's thick ends means nothing,
- * and the beam model's stiffness errs by about 0.4 t/rho (DESIGN.md 6.5), 5 %
- * from t/rho = 0.13, where the warning starts. */
-static void check_slender(fz_run_result *res, const fz_model *m) {
+ * circle, a^2/b for an ellipse): t/L of a notch's thick ends means nothing.
+ * The beam model's stiffness errs by about 0.4 t/rho (DESIGN.md 6.5), 5 %
+ * from t/rho = 0.13, where its warning starts; model.notch: elasticity was
+ * validated up to FZ_NOTCH_VALIDATED (RESULTS.md "Issue 19"). */
+static void check_slender(fz_run_result *res, const fz_model *m,
+                          const fz_model_options *opt) {
   enum { N = 400 };
+  const int corrected = opt->notch == FZ_NOTCH_ELASTICITY;
+  const double limit = corrected ? FZ_NOTCH_VALIDATED : 0.13;
   for (int i = 0; i < fz_model_spline_count(m); ++i) {
     const double L = fz_model_spline_length(m, i);
     double tmax = 0.0, tmin = HUGE_VAL, at_max = 0.0, at_min = 0.0;
@@ -345,12 +349,16 @@ static void check_slender(fz_run_result *res, const fz_model *m) {
            fz_model_spline_thickness(m, i, at_min - h)) /
           (h * h);
       const double rho = d2 > 0.0 ? 2.0 / d2 : HUGE_VAL;
-      if (tmin > 0.13 * rho)
+      if (tmin > limit * rho)
         warn(res, "slender",
              "spline %s has a neck %.3g mm thick at s0 = %.4g mm with a "
-             "profile root radius of %.4g mm: t/rho = %.3g is beyond the 0.13 "
-             "where the beam model's stiffness errs by 5 %%",
-             fz_model_spline_label(m, i), tmin, at_min, rho, tmin / rho);
+             "profile root radius of %.4g mm: t/rho = %.3g is beyond the %g "
+             "%s",
+             fz_model_spline_label(m, i), tmin, at_min, rho, tmin / rho, limit,
+             corrected ? "up to which model.notch: elasticity was validated "
+                         "against 2-D elasticity (within 1 %)"
+                       : "where the beam model's stiffness errs by 5 % "
+                         "(model.notch: elasticity corrects it)");
     } else if (tmax > 0.1 * L) {
       warn(res, "slender",
            "spline %s is %.3g mm thick at s0 = %.4g mm over %.4g mm of length: "
@@ -616,7 +624,7 @@ static int case_solve_at(const fz_case *c, fz_model *m, const char *file,
          "the allowable rotation is located by the quasi-static "
          "solver only (this is a dynamic run)");
   }
-  check_slender(res, m);
+  check_slender(res, m, &c->model);
   t0 = fz_threadtime();
   w0 = fz_walltime();
   if (res->dynamic)

@@ -44,9 +44,15 @@ enum fz_section_model {
   FZ_SECTION_PLANE_STRESS = 0, /**< E (a thin part: the paper) */
   FZ_SECTION_PLANE_STRAIN = 1  /**< E / (1 - nu^2) (a deep part) */
 };
+enum fz_notch_model {
+  FZ_NOTCH_BEAM = 0,      /**< the thickness law alone (the paper) */
+  FZ_NOTCH_ELASTICITY = 1 /**< where the thickness varies, EI corrected to
+                               2-D elasticity (fz_notch_factor) */
+};
 typedef struct fz_model_options {
   int junctions; /**< enum fz_junctions */
   int section;   /**< enum fz_section_model */
+  int notch;     /**< enum fz_notch_model */
 } fz_model_options;
 
 /**
@@ -59,6 +65,22 @@ typedef struct fz_model_options {
  * Appl. Mech., 1960) has about 0.42.
  */
 #define FZ_ROOT_LENGTH 0.42
+
+/**
+ * The saturation of the slope term of the notch correction
+ * (fz_notch_factor, model.notch: elasticity): S = h'^2 / (1 + c h'^2).
+ * The leading order (S = h'^2) is derived, not fitted; c is the one
+ * constant calibrated, on our plane-stress FE of circular and elliptical
+ * notches and filleted leaves (tests/bench/fe, RESULTS.md "Issue 19").
+ */
+#define FZ_NOTCH_SLOPE_SAT 0.5
+/**
+ * The neck's t/rho up to which model.notch: elasticity was validated
+ * against our plane-stress FE within 1 % (circular and elliptical notches
+ * at least as deep as the neck is thick, nu 0.3 and 0.45); beyond it a run
+ * warns. At t/rho = 1 the correction is still within 3.4 %.
+ */
+#define FZ_NOTCH_VALIDATED 0.5
 
 /** Discretisation of every beam of a case. */
 typedef struct fz_discretization {

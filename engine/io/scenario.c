@@ -610,6 +610,7 @@ static const char *const picture_words[] = {"svg", "png", NULL};
 static const char *const junction_words[] = {"rigid", "elastic", NULL};
 static const char *const section_model_words[] = {"plane_stress",
                                                   "plane_strain", NULL};
+static const char *const notch_words[] = {"beam", "elasticity", NULL};
 
 #define OFF(m) offsetof(fz_case, m)
 
@@ -704,12 +705,15 @@ static const char *const output_names[] = {
     "shape_points", "shape_every", "variants", "report", NULL};
 
 static const keydef model_keys[] = {
+    {"notch", K_ENUM, OFF(model.notch), R_NONE, 0, 0, "notch model",
+     notch_words},
     {"junctions", K_ENUM, OFF(model.junctions), R_NONE, 0, 0, "junctions",
      junction_words},
     {"section", K_ENUM, OFF(model.section), R_NONE, 0, 0, "section model",
      section_model_words},
     {NULL, 0, 0, 0, 0, 0, NULL, NULL}};
-static const char *const model_names[] = {"junctions", "section", NULL};
+static const char *const model_names[] = {"notch", "junctions", "section",
+                                          NULL};
 
 enum {
   S_MATERIAL,

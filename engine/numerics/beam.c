@@ -41,6 +41,8 @@
 #define SING_FLOOR 1e-3
 /* Most C0 breaks (junctions) one beam may have. */
 #define MAX_BREAKS 32
+/* The step of the notch factor's differences, over its piece's length. */
+#define NOTCH_STEP 1e-4
 
 double fz_beam_thickness(const fz_beam *bm, double s0) {
   if (bm->law_len > 0.0) { /* extended: constant beyond the law's ends */
@@ -54,6 +56,71 @@ double fz_beam_thickness(const fz_beam *bm, double s0) {
              ? bm->thickness_data(s0, bm->L, bm->params, bm->user)
          : bm->thickness ? bm->thickness(s0, bm->L, bm->params)
                          : bm->thickness_const;
+}
+
+double fz_notch_factor(double h, double dh, double d2h, double nu) {
+  const double s2 = dh * dh, S = s2 / (1.0 + FZ_NOTCH_SLOPE_SAT * s2),
+               K = h * d2h / (1.0 + s2);
+  const double F = 1.0 + (1.2 + 0.8 * nu) * S - 0.4 * nu * K;
+  /* Only a surface curved far more tightly than the section is thick
+   * (h h'' > 2.5 / nu, far outside any validated range) reaches the floor. */
+  return F > 0.5 ? F : 0.5;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The pieces the law is smooth on: its ends, the ends of the law within an
+ * extended beam, and the declared breaks and singular points. */
+static int notch_cuts(fz_beam *bm, const fz_beam_break *breaks, int nbreaks,
+                      const double *singular, int nsingular) {
+  int n = 0;
+  bm->cuts = malloc((size_t)(nbreaks + nsingular + 4) * sizeof *bm->cuts);
+  if (!bm->cuts)
+    return -1;
+  bm->cuts[n++] = 0.0;
+  bm->cuts[n++] = bm->L;
+  if (bm->law_len > 0.0) {
+    bm->cuts[n++] = bm->law_off;
+    bm->cuts[n++] = bm->law_off + bm->law_len;
+  }
+  for (int i = 0; i < nbreaks; ++i)
+    bm->cuts[n++] = breaks[i].at * bm->L;
+  for (int i = 0; i < nsingular; ++i)
+    bm->cuts[n++] = singular[i] * bm->L;
+  qsort(bm->cuts, n, sizeof *bm->cuts, cmp_double);
+  bm->ncuts = n;
+  return 0;
+}
+
+double fz_beam_notch_factor(const fz_beam *bm, double s0) {
+  double lo = 0.0, hi = bm->L, d, c, tm, t0, tp;
+  if (!bm->notch)
+    return 1.0;
+  for (int i = 0; i + 1 < bm->ncuts; ++i)
+    if (s0 >= bm->cuts[i] && s0 <= bm->cuts[i + 1]) {
+      lo = bm->cuts[i];
+      hi = bm->cuts[i + 1];
+      break;
+    }
+  if (!(hi > lo))
+    return 1.0;
+  /* Central differences of the law, kept within the piece (a point closer
+   * to its end than the step takes the derivatives one step in): a fixed
+   * function of s0, so the discretisation converges to it. The step
+   * balances truncation (step^2 t'''') against round-off (eps t / step^2). */
+  d = NOTCH_STEP * (hi - lo);
+  c = fmin(fmax(s0, lo + d), hi - d);
+  tm = fz_beam_thickness(bm, c - d);
+  t0 = fz_beam_thickness(bm, c);
+  tp = fz_beam_thickness(bm, c + d);
+  /* The law's own thickness at s0, its slope and curvature at c: the
+   * half-thickness h = t / 2 of a profile symmetric about the centre line. */
+  return fz_notch_factor(0.5 * fz_beam_thickness(bm, s0),
+                         0.5 * (tp - tm) / (2.0 * d),
+                         0.5 * (tp - 2.0 * t0 + tm) / (d * d), bm->notch_nu);
 }
 
 /* Reference fraction sigma(u) = sum N_i(u) xi_i and its derivative. */
@@ -550,6 +617,7 @@ void fz_beam_clear(fz_beam *bm) {
   free(bm->gN);
   free(bm->samples);
   free(bm->sN);
+  free(bm->cuts);
   memset(bm, 0, sizeof *bm);
 }
 
@@ -608,6 +676,13 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->E = E;
   bm->depth = depth;
   bm->graded = disc->knots == FZ_KNOTS_GRADED;
+  bm->notch = sh->notch;
+  bm->notch_nu = sh->nu;
+  if (bm->notch &&
+      notch_cuts(bm, breaks, nbreaks, singular, nsingular) < 0) {
+    fz_beam_clear(bm);
+    return fz_error_set(err, -1, "out of memory");
+  }
 
   if (p < 2 || p > FZ_BSPLINE_MAX_DEGREE || n <= p)
     return fz_error_set(err, -1,
@@ -734,7 +809,9 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
           t = fz_beam_thickness(bm, g->s0);
           /* With a membrane rule, each point carries one of the terms. */
           g->EA = (qm && rule == 0) ? 0.0 : E * depth * t;
-          g->EI = rule == 1 ? 0.0 : E * depth * t * t * t / 12.0;
+          g->EI = rule == 1 ? 0.0
+                            : E * depth * t * t * t /
+                                  (12.0 * fz_beam_notch_factor(bm, g->s0));
         }
       }
     }

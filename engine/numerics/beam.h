@@ -38,6 +38,11 @@ typedef struct fz_beam {
   /* Elastic junctions: the law is evaluated at s0 - law_off, kept within
    * [0, law_len], its own length (0: no extension, s0 and L as they are). */
   double law_off, law_len;
+  int notch;       /* EI = E d t^3 / (12 F), F = fz_beam_notch_factor */
+  double notch_nu; /* the in-plane Poisson's ratio F takes */
+  double *cuts;    /* s0 (mm) of the law's breaks, ends included, sorted:
+                      F's differences stay within one piece */
+  int ncuts;
   char label[16];
   fz_thickness_fn thickness; /* NULL: constant */
   double thickness_const;
@@ -89,6 +94,8 @@ typedef struct fz_beam_shape {
   const void *user;
   double sweep;
   double ext[2];
+  int notch; /* 1: EI corrected to 2-D elasticity (fz_notch_factor) */
+  double nu; /* Poisson's ratio of the section's in-plane law */
 } fz_beam_shape;
 
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
@@ -100,6 +107,31 @@ void fz_beam_clear(fz_beam *bm);
 
 /** Thickness (mm) at reference arc length s0 (mm). */
 double fz_beam_thickness(const fz_beam *bm, double s0);
+
+/**
+ * The factor F >= 1/2 by which 2-D elasticity makes a beam of varying
+ * thickness more compliant in bending than its thickness law says
+ * (model.notch: elasticity; 1 otherwise): EI = E d t^3 / (12 F) at s0 (mm).
+ * From the law's slope and curvature there (fz_notch_factor).
+ */
+double fz_beam_notch_factor(const fz_beam *bm, double s0);
+
+/**
+ * The notch correction of a symmetric profile of half-thickness h with
+ * slope h' and curvature h'' (per unit length; mm, -, 1/mm) in a material
+ * of in-plane Poisson's ratio nu:
+ *   F = 1 + (6/5 + 4 nu/5) S - (2 nu/5) K,
+ *   S = h'^2 / (1 + FZ_NOTCH_SLOPE_SAT h'^2),  K = h h'' / (1 + h'^2).
+ * For small slopes it is the compliance of the statically admissible 2-D
+ * field that carries the beam's stress sigma_xx = M y / I with the shear
+ * and transverse stresses the sloping, traction-free surfaces require
+ * (exact to first order in h'^2 and h h'': the error of that field's
+ * energy is of second order); over a circular notch it gives the
+ * 0.4 t/R of DESIGN.md 6.5 for any nu. The saturation makes it finite
+ * where the slope is infinite (a notch meeting its body) and was
+ * calibrated against our plane-stress FE (tests/bench/fe).
+ */
+double fz_notch_factor(double h, double dh, double d2h, double nu);
 
 /** The reference arc-length fraction sigma(u) in [0, 1] of parameter u. */
 double fz_beam_fraction(const fz_beam *bm, double u);

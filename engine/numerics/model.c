@@ -440,7 +440,12 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
       if (f->kind == FZ_BREAK_SINGULAR)
         singular[ns++] = f->at;
       else if (f->at > 0.0 && f->at < 1.0) {
-        const int mult = disc->degree - 1 - (f->kind - FZ_BREAK_THICKNESS);
+        /* The notch correction takes t' and t'': EI itself jumps at any
+         * feature of the law, as at a jump of t. */
+        const int kind = opt && opt->notch == FZ_NOTCH_ELASTICITY
+                             ? FZ_BREAK_THICKNESS
+                             : f->kind;
+        const int mult = disc->degree - 1 - (kind - FZ_BREAK_THICKNESS);
         breaks[nb++] = (fz_beam_break){f->at, mult < 1 ? 1 : mult};
       }
     }
@@ -460,7 +465,12 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
           b->law[i],
           m->user_data[i] ? m->user_data[i] : b->user_raw[i],
           b->sweep[i],
-          {ext[i][0], ext[i][1]}};
+          {ext[i][0], ext[i][1]},
+          opt && opt->notch == FZ_NOTCH_ELASTICITY,
+          /* plane strain: the in-plane law's nu / (1 - nu) */
+          opt && opt->section == FZ_SECTION_PLANE_STRAIN
+              ? mat->nu / (1.0 - mat->nu)
+              : mat->nu};
       rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0, &sh, disc,
                         breaks, nb, singular, ns, err);
     }

@@ -121,6 +121,8 @@ static double surface(const fz_beam *bm, const double *P, const loads *L,
   fz_beam_strain_at(bm, P, u, left, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, left);
+  else /* the moment is EI kappa, and the stress that of the section's M */
+    s.kappa /= fz_beam_notch_factor(bm, s.s0);
   if (st)
     *st = s;
   return fabs(s.eps) + 0.5 * fabs(s.kappa) * s.t;

@@ -20,7 +20,7 @@ defaults:
   discretization: {control_points: 6, degree: 3, quadrature: 4, knots: uniform}
   drive: {from: 0, to: 90, duration: 10, profile: ramp}  # deg, deg, s
   solver: {kind: static, tolerance: 1e-10}
-  model: {junctions: rigid, section: plane_stress}  # the paper's beam model
+  model: {notch: beam, junctions: rigid, section: plane_stress}  # the paper's
   output:
     every: 1                                        # deg
     quantities: [torque, stiffness, fixed_centrode, moving_centrode,

@@ -170,6 +170,12 @@ defaults:
     # inertia: 2.4e-2 # t mm^2 about the frame origin, >= 0; overrides
                       # mass (width^2 + height^2) / 12
   model:              # how the beams stand for the real, one-piece hinge
+    notch: beam       # beam: the thickness law alone (the paper) | elasticity:
+                      # where the thickness varies, EI corrected to 2-D
+                      # elasticity from the law's slope and curvature (notches
+                      # and fillets: within 1 % of plane-stress FE for t/rho
+                      # up to 0.5, warned beyond; the beam model is 0.4 t/rho
+                      # too stiff) (default beam)
     junctions: rigid  # rigid: beams clamped in rigid bodies (the paper) |
                       # elastic: the bodies are of the beams' material, each
                       # clamped end turns at its root as if 0.42 t longer

@@ -1,5 +1,5 @@
 /* The model against the one-piece hinge (issue 19, DESIGN.md 6.5), the
- * parts that are done: `model: {junctions, section}`.
+ * parts that are done: `model: {notch, junctions, section}`.
  *
  * - The paper's model stated explicitly (`junctions: rigid, section:
  *   plane_stress`) is the default's, row for row.
@@ -13,7 +13,14 @@
  *   tests/bench/fe/hinge2d, CalculiX CPE8, `hinge2d leaf L 1 elastic 6`,
  *   RESULTS.md "Issue 19"): within 1 % for t/L = 0.025 to 0.25, where the
  *   beam model with rigid clamps is 2 % to 18 % too stiff.
- * - Plane strain: E / (1 - nu^2) for E, exactly. */
+ * - Plane strain: E / (1 - nu^2) for E, exactly.
+ * - Notch elasticity (fz_notch_factor): over a circular notch its leading
+ *   order is the 0.4 t/R of 2-D elasticity, whatever nu; the correction is
+ *   continuous and monotonic in t/R; in plane strain it takes
+ *   nu / (1 - nu), exactly; a stored table of our plane-stress FE of
+ *   notches and a filleted leaf with rigid bodies (`hinge2d ... rigid 4
+ *   0.3`, RESULTS.md "Issue 19") is met within 1 % where the beam model
+ *   is 1.5 % to 7 % too stiff. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -26,6 +33,8 @@
 #define E 20000.0
 
 static fz_registry *reg;
+static double nu = 0.3; /* the material's, for run() */
+static int quick;       /* run(): to 1 deg at accuracy 1e-9 (k(0) tests) */
 
 /* k(0) and T(30 deg) of @p hinge with the model mapping @p model ("" for
  * none). */
@@ -39,14 +48,15 @@ static int run(const char *hinge, const char *model, double *k0, double *t30,
            "cases:\n"
            "  - name: f\n"
            "    hinge: %s\n"
-           "    material: {E: 20000, nu: 0.3}\n"
-           "    discretization: {accuracy: 1e-10}\n"
-           "    drive: {from: 0, to: 30}\n"
+           "    material: {E: 20000, nu: %.17g}\n"
+           "    discretization: {accuracy: %s}\n"
+           "    drive: {from: 0, to: %s}\n"
            "    solver: {tolerance: 1e-12}\n"
-           "    output: {every: 30, quantities: [torque, stiffness, "
+           "    output: {every: %s, quantities: [torque, stiffness, "
            "reference_point]}\n"
            "%s%s%s",
-           hinge, *model ? "    model: " : "", model, *model ? "\n" : "");
+           hinge, nu, quick ? "1e-9" : "1e-10", quick ? "1" : "30",
+           quick ? "1" : "30", *model ? "    model: " : "", model, *model ? "\n" : "");
   case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
   ok = r.ok && r.res.nsamples == 2;
   if (ok) {
@@ -65,7 +75,8 @@ static void paper_model(void) {
   for (size_t i = 0; i < sizeof hinges / sizeof hinges[0]; ++i) {
     double k1, t1, z1[2], k2, t2, z2[2];
     const int rc = run(hinges[i], "", &k1, &t1, z1) |
-                   run(hinges[i], "{junctions: rigid, section: plane_stress}",
+                   run(hinges[i],
+                       "{notch: beam, junctions: rigid, section: plane_stress}",
                        &k2, &t2, z2);
     tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] && z1[1] == z2[1],
            "%s: the paper's model stated explicitly is the default's, to the "
@@ -166,6 +177,113 @@ static void plane_strain(void) {
          k2, k1);
 }
 
+/* k(0) of a circular notch R = 10 mm with neck t, notch model elasticity
+ * (rigid junctions) over the beam model's. */
+static double circular_ratio(double t, const char *section) {
+  char hinge[128], model[128];
+  double kb, ke, tq;
+  snprintf(hinge, sizeof hinge, "{plugin: circular, params: {gap: 20, tmin: %g}}",
+           t);
+  snprintf(model, sizeof model, "{notch: beam, section: %s}", section);
+  if (run(hinge, model, &kb, &tq, NULL) < 0)
+    return NAN;
+  snprintf(model, sizeof model, "{notch: elasticity, section: %s}", section);
+  if (run(hinge, model, &ke, &tq, NULL) < 0)
+    return NAN;
+  return ke / kb;
+}
+
+static void notch_asymptote(void) {
+  /* The leading order: compliance (1 + 0.4 t/R) for any nu (DESIGN.md
+   * 6.5; fz_notch_factor's S and K terms over the parabolic neck), the
+   * saturation's share of second order in t/R. */
+  static const double tr[] = {0.01, 0.004, 0.002};
+  double dev[3];
+  for (int i = 0; i < 3; ++i) {
+    const double r = circular_ratio(10 * tr[i], "plane_stress");
+    dev[i] = (1 / r - 1) / (0.4 * tr[i]) - 1;
+    tap_ok(isfinite(r) && fabs(dev[i]) < 0.05 && (i == 0 || fabs(dev[i]) < fabs(dev[i - 1])),
+           "circular t/R = %g: notch elasticity adds %.5g of compliance, "
+           "0.4 t/R to %+.2f %% (tending to it)",
+           tr[i], 1 / r - 1, 100 * dev[i]);
+  }
+  {
+    double r3, r45;
+    nu = 0.45;
+    r45 = circular_ratio(0.04, "plane_stress");
+    nu = 0.3;
+    r3 = circular_ratio(0.04, "plane_stress");
+    tap_ok(fabs((1 / r45 - 1) / (1 / r3 - 1) - 1) < 0.01,
+           "circular t/R = 0.004: the correction hardly depends on nu "
+           "(%.5g at 0.3, %.5g at 0.45)",
+           1 / r3 - 1, 1 / r45 - 1);
+  }
+}
+
+static void notch_monotonic(void) {
+  /* k_elasticity / k_beam falls steadily with t/R: no step larger than the
+   * slope predicts, never up (FE: -1.6 % at 0.04 to -13.6 % at 1). */
+  double prev = 1, prev_step = 0;
+  int ok = 1;
+  for (int i = 1; i <= 20; ++i) {
+    const double t = 0.5 * i, r = circular_ratio(t, "plane_stress");
+    const double step = prev - r;
+    if (!(isfinite(r) && step > 0 && (i < 3 || step < 1.5 * prev_step)))
+      ok = 0;
+    prev_step = step;
+    prev = r;
+  }
+  tap_ok(ok, "circular t/R = 0.04 .. 1: the corrected stiffness falls "
+             "steadily with t/R (%.4f of the beam model's at 1)",
+         prev);
+}
+
+static void notch_plane_strain(void) {
+  /* Plane strain: E' = E / (1 - nu^2) and nu' = nu / (1 - nu) in the
+   * correction, so k equals plane stress at nu' times 1 / (1 - nu^2). */
+  double k1, k2, tq;
+  const char *hinge = "{plugin: circular, params: {gap: 20, tmin: 4}}";
+  int rc = run(hinge, "{notch: elasticity, section: plane_strain}", &k1, &tq,
+               NULL);
+  nu = 0.3 / 0.7;
+  rc |= run(hinge, "{notch: elasticity, section: plane_stress}", &k2, &tq,
+            NULL);
+  nu = 0.3;
+  tap_ok(rc == 0 && fabs(k1 * (1 - 0.09) / k2 - 1) < 1e-11,
+         "circular t/R = 0.4, plane strain: the correction takes nu / (1 - "
+         "nu) (%.3g)",
+         k1 * (1 - 0.09) / k2 - 1);
+}
+
+/* Plane-stress FE with rigid bodies (`hinge2d KIND ... rigid 4 0.3`:
+ * CalculiX CPE8, E = 20000 MPa, nu = 0.3, depth 1 mm; mesh error under
+ * 1e-4), N mm/rad, and the same geometry in flexzoo. */
+static void notch_fe(void) {
+  static const struct {
+    const char *hinge;
+    double k_fe;
+  } fe[] = {
+      {"{plugin: circular, params: {gap: 20, tmin: 0.4}}", 44.79228595},
+      {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2427.015614},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 0.5, ratio: 2}}",
+       108.115541},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 2, ratio: 0.5}}",
+       1820.591733},
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
+       130.7512938},
+  };
+  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
+    double kb, ke, tq;
+    const int rc = run(fe[i].hinge, "{notch: beam}", &kb, &tq, NULL) |
+                   run(fe[i].hinge, "{notch: elasticity}", &ke, &tq, NULL);
+    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
+           "%s: notch elasticity %.6g N mm/rad, plane-stress FE %.6g (%+.2f "
+           "%%); the beam model %+.2f %%",
+           fe[i].hinge, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
+           100 * (kb / fe[i].k_fe - 1));
+  }
+}
+
 int main(void) {
   if (!(reg = case_run_registry()))
     return tap_done();
@@ -174,6 +292,11 @@ int main(void) {
   leaf_fe();
   notch_junctions();
   plane_strain();
+  quick = 1;
+  notch_asymptote();
+  notch_monotonic();
+  notch_plane_strain();
+  notch_fe();
   fz_registry_free(reg);
   tap_plan(tap_count_);
   return tap_done();

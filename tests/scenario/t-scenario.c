@@ -573,8 +573,9 @@ static void test_range_errors(void) {
                   "unknown junctions");
   expect_case_err("    model: {section: plane}\n", "t.yaml:5:22: ",
                   "unknown section model 'plane'", "unknown section model");
-  expect_case_err("    model: {notch: beam}\n", "t.yaml:5:13: ",
-                  "unknown key 'notch'", "model.notch is not (yet) a key");
+  expect_case_err("    model: {notch: elastic}\n", "t.yaml:5:20: ",
+                  "unknown notch model 'elastic' (expected one of: beam, elasticity)",
+                  "unknown notch model");
 }
 
 static void test_name_errors(void) {

@@ -166,7 +166,7 @@ static double simpson(const geo *g, double a, double b, double fa, double fm,
   const double flm = inv_t3(g, lm), frm = inv_t3(g, rm);
   const double left = (m - a) / 6 * (fa + 4 * flm + fm),
                right = (b - m) / 6 * (fm + 4 * frm + fb);
-  if (depth > 40 || fabs(left + right - whole) <= 15 * tol)
+  if (depth > 30 || fabs(left + right - whole) <= 15 * tol)
     return left + right + (left + right - whole) / 15;
   return simpson(g, a, m, fa, flm, fm, left, tol / 2, depth + 1) +
          simpson(g, m, b, fm, frm, fb, right, tol / 2, depth + 1);
@@ -178,8 +178,8 @@ static double beam_compliance(const geo *g) {
     double a = -g->R + 2 * g->R * i / pieces, b = a + 2 * g->R / pieces;
     const double fa = inv_t3(g, a), fb = inv_t3(g, b),
                  fm = inv_t3(g, 0.5 * (a + b));
-    sum += simpson(g, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb),
-                   1e-15, 0);
+    const double whole = (b - a) / 6 * (fa + 4 * fm + fb);
+    sum += simpson(g, a, b, fa, fm, fb, whole, 1e-13 * fabs(whole), 0);
   }
   return sum;
 }

@@ -1,18 +1,18 @@
 #!/bin/sh
-# The beam model against 2-D plane-stress finite elements of the one-piece
-# hinge (issue 19): CalculiX on structured CPE8 meshes (hinge2d.c), each
-# geometry with rigid bodies and with bodies of the hinge's material, at
-# mesh refinements 2 and 4 (the difference is the FE's own error).
+# flexzoo's models against 2-D plane-stress finite elements of the hinge
+# (issue 19): CalculiX on structured CPE8 meshes (hinge2d.c), each geometry
+# with rigid bodies and as one piece (bodies of the hinge's material), at
+# mesh refinements 2 and 4 (their difference is the FE's own error), and
+# flexzoo itself on the same geometry in four model settings.
 #
-#   run-fe.sh RESULTS_DIR        (make bench-fe; about 2 minutes)
+#   run-fe.sh RESULTS_DIR        (make bench-fe; about 3 minutes)
 #
-# Writes RESULTS_DIR/fe.csv (shape, bodies, refine, elements, k_fe, k_beam,
-# rel) and RESULTS_DIR/fe.md: per geometry the FE stiffness, flexzoo's
-# beam model with rigid junctions (the paper's: the exact 1 / int 12 dx /
-# (E t^3), which flexzoo meets to 1e-10, tests/exact) and, for the leaves,
-# with elastic junctions (EI / (L + 2 x 0.42 t), the same to 1e-9,
-# tests/exact/t-fidelity). Environment: HINGE2D (the program), CCX.
+# Writes RESULTS_DIR/fe.csv (hinge2d's lines), RESULTS_DIR/fe-flexzoo.csv
+# (geometry, then k at 0 deg for each model setting, N mm/rad) and
+# RESULTS_DIR/fe.md, the table of RESULTS.md "Issue 19". E = 20000 MPa,
+# nu = 0.3, depth 1 mm. Environment: HINGE2D, FLEXZOO (the programs), CCX.
 : "${HINGE2D:?HINGE2D not set (make bench-fe)}"
+: "${FLEXZOO:?FLEXZOO not set (make bench-fe)}"
 out=${1:?usage: run-fe.sh RESULTS_DIR}
 mkdir -p "$out/fe" || exit 1
 command -v "${CCX:-ccx}" >/dev/null 2>&1 || {
@@ -21,44 +21,96 @@ command -v "${CCX:-ccx}" >/dev/null 2>&1 || {
   exit 0
 }
 csv=$out/fe.csv
+fzcsv=$out/fe-flexzoo.csv
 : >"$csv"
-run() { # run ARGS...: both body models at refinements 2 and 4
+: >"$fzcsv"
+
+# flexzoo GEOMETRY PLUGIN PARAMS: k(0) in the four model settings.
+flexzoo() {
+  geo=$1 plugin=$2 params=$3
+  scene=$out/fe/scene.yaml
+  {
+    echo "flexzoo: 1"
+    echo "defaults:"
+    echo "  material: {E: 20000, nu: 0.3}"
+    echo "  discretization: {accuracy: 1e-8}"
+    echo "  drive: {from: 0, to: 0.01}"
+    echo "  output: {every: 0.01, quantities: [stiffness]}"
+    echo "cases:"
+    echo "  - {name: paper, hinge: {plugin: $plugin, params: {$params}},"
+    echo "     model: {notch: beam, junctions: rigid}}"
+    echo "  - {name: notch, hinge: {plugin: $plugin, params: {$params}},"
+    echo "     model: {notch: elasticity, junctions: rigid}}"
+    echo "  - {name: junctions, hinge: {plugin: $plugin, params: {$params}},"
+    echo "     model: {notch: beam, junctions: elastic}}"
+    echo "  - {name: both, hinge: {plugin: $plugin, params: {$params}},"
+    echo "     model: {notch: elasticity, junctions: elastic}}"
+  } >"$scene"
+  "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+  line=$geo
+  for c in paper notch junctions both; do
+    line="$line,$(sed -n 2p "$out/fe/run/$c.csv" | cut -d, -f2)"
+  done
+  echo "$line" >>"$fzcsv"
+}
+# fe KIND ARGS...: both body models at refinements 2 and 4
+fe() {
   for bodies in rigid elastic; do
     for r in 2 4; do
       HINGE2D_DIR=$out/fe "$HINGE2D" "$@" $bodies $r 0.3 >>"$csv" || exit 1
     done
   done
 }
-for t in 0.4 1 2 5 10; do run circular 10 $t; done   # t/R 0.04 .. 1
-for bt in "10 20 1" "10 20 2" "10 20 5" "10 5 2" "20 5 1"; do
-  run elliptical $bt                                 # t/rho 0.2 .. 1, 0.1, 0.0125
+for t in 0.4 1 2 3.5 5 10; do # t/R 0.04 .. 1
+  fe circular 10 $t
+  flexzoo "circular R 10 t $t" circular "gap: 20, tmin: $t"
 done
-for t in 0.5 1 2.5; do run fillet 20 $t 5; done     # t/r 0.1 .. 0.5
-for L in 40 20 10 4; do run leaf $L 1; done         # t/L 0.025 .. 0.25
+for abt in "10 5 0.5" "10 5 2" "10 20 0.5" "10 20 1.5" "10 20 5" \
+  "10 40 0.75" "20 5 1"; do # t/rho 0.025 .. 1
+  set -- $abt
+  fe elliptical $1 $2 $3
+  flexzoo "elliptical a $1 b $2 t $3" elliptical \
+    "$(awk -v a=$1 -v b=$2 -v t=$3 'BEGIN { printf "gap: %g, tmin: %g, ratio: %.10g", 2 * a, t, b / a }')"
+done
+for ltr in "20 0.5 5" "20 1 5" "20 2.5 5" "20 1 2" "20 5 5"; do # t/r 0.1 .. 1
+  set -- $ltr
+  fe fillet $1 $2 $3
+  flexzoo "fillet L $1 t $2 r $3" filleted-leaf "gap: $1, thickness: $2, fillet: $3"
+done
+for L in 40 20 10 4; do # t/L 0.025 .. 0.25
+  fe leaf $L 1
+  flexzoo "leaf L $L t 1" leaf "gap: $L, thickness: 1"
+done
 
-# fe.md: one row per geometry and bodies, the finer mesh's numbers.
-awk '
-  $0 ~ / refine 4 / {
-    shape = $1; for (i = 2; $i != "rigid" && $i != "elastic"; ++i) shape = shape " " $i
-    bodies = $i
-    for (j = i; j <= NF; ++j) { if ($j == "k_fe") kfe = $(j + 1); if ($j == "k_beam") kb = $(j + 1) }
-    key = shape " " bodies
-    row[++n] = key; fe[key] = kfe; beam[key] = kb
-    if ($1 == "leaf") { L = $3; t = $5; el[key] = kb * L / (L + 2 * 0.42 * t) }
+# fe.md: one row per geometry, the finer mesh's numbers.
+awk -F, -v fecsv="$csv" '
+  function geo(line,   w, n, i, s) { # the words before rigid|elastic
+    n = split(line, w, " ")
+    s = w[1]
+    for (i = 2; w[i] != "rigid" && w[i] != "elastic"; ++i) s = s " " w[i]
+    return s
   }
-  $0 ~ / refine 2 / {
-    shape = $1; for (i = 2; $i != "rigid" && $i != "elastic"; ++i) shape = shape " " $i
-    for (j = i; j <= NF; ++j) if ($j == "k_fe") coarse[shape " " $i] = $(j + 1)
+  function field(line, name,   w, n, i) {
+    n = split(line, w, " ")
+    for (i = 1; i < n; ++i) if (w[i] == name) return w[i + 1]
+    return ""
   }
-  END {
-    print "| geometry (mm) | bodies | FE k, N mm/rad | FE mesh error | beam model, rigid junctions | elastic junctions |"
-    print "|---|---|---|---|---|---|"
-    for (k = 1; k <= n; ++k) {
-      key = row[k]; split(key, w, " "); b = w[length(w)]
-      g = key; sub(" " b "$", "", g)
-      e = (el[key] != "") ? sprintf("%+.2f %%", 100 * (el[key] / fe[key] - 1)) : "(as rigid)"
-      printf "| %s | %s | %.6g | %.1e | %+.2f %% | %s |\n", g, b, fe[key],
-        (fe[key] - coarse[key]) / fe[key], 100 * (beam[key] / fe[key] - 1), e
+  function pc(a, b) { return sprintf("%+.2f %%", 100 * (a / b - 1)) }
+  BEGIN {
+    while ((getline line < fecsv) > 0) {
+      g = geo(line); b = (line ~ / rigid /) ? "rigid" : "elastic"
+      k = field(line, "k_fe")
+      if (line ~ / refine 4 /) fe[g, b] = k; else coarse[g, b] = k
     }
-  }' "$csv" >"$out/fe.md"
+    print "| geometry (mm) | FE k, rigid bodies | FE k, one piece | FE mesh error | paper model vs rigid | notch: elasticity vs rigid | paper model vs one piece | notch: elasticity, junctions: elastic vs one piece |"
+    print "|---|---|---|---|---|---|---|---|"
+  }
+  {
+    g = $1; r = fe[g, "rigid"]; e = fe[g, "elastic"]
+    m1 = (r - coarse[g, "rigid"]) / r; m2 = (e - coarse[g, "elastic"]) / e
+    if (m1 < 0) m1 = -m1
+    if (m2 < 0) m2 = -m2
+    printf "| %s | %.6g | %.6g | %.0e | %s | %s | %s | %s |\n", g, r, e,
+      (m1 > m2 ? m1 : m2), pc($2, r), pc($3, r), pc($2, e), pc($5, e)
+  }' "$fzcsv" >"$out/fe.md"
 cat "$out/fe.md"
