@@ -311,14 +311,15 @@ static int cmd_describe(const options *o) {
   {
     /* What the model keys do to any hinge, and where they were validated
      * (RESULTS.md "Issue 19"). */
-    char text[768];
+    char text[1024];
     snprintf(text, sizeof text,
              "notch: elasticity (the paper: beam) corrects the bending "
              "stiffness where the thickness varies, from the thickness law's "
              "slope and curvature; validated against 2-D plane-stress FE "
              "within 1 %% for necks with t/rho <= %g (rho the profile's root "
-             "radius) and fillets with t/r <= 0.5, within 3.4 %% at t/rho = "
-             "1; a run warns beyond %g. junctions: elastic (the paper: "
+             "radius; notches at least as deep as the neck is thick) and "
+             "fillets with t/r <= 0.5, within 4 %% at t/rho = 1; a run warns "
+             "beyond %g. junctions: elastic (the paper: "
              "rigid) gives every clamped end %g t of root length (leaves "
              "within 0.4 %% of FE up to t/L = 0.25). section: plane_strain "
              "(the paper: plane_stress) takes E / (1 - nu^2).",

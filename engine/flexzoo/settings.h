@@ -78,7 +78,7 @@ typedef struct fz_model_options {
  * The neck's t/rho up to which model.notch: elasticity was validated
  * against our plane-stress FE within 1 % (circular and elliptical notches
  * at least as deep as the neck is thick, nu 0.3 and 0.45); beyond it a run
- * warns. At t/rho = 1 the correction is still within 3.4 %.
+ * warns. At t/rho = 1 the correction is within 4 %.
  */
 #define FZ_NOTCH_VALIDATED 0.5
 
