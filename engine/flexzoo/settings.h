@@ -81,6 +81,10 @@ typedef struct fz_model_options {
  * warns. At t/rho = 1 the correction is within 4 %.
  */
 #define FZ_NOTCH_VALIDATED 0.5
+/** The saturation of the stress concentration (fz_notch_kt), fitted to our
+ * FE's Kt of necks: 1.0080, 1.0198, 1.0392, 1.0952, 1.1836 at t/rho =
+ * 0.04, 0.1, 0.2, 0.5, 1 (DESIGN.md 6.5: 1.008, 1.020, 1.039, 1.18). */
+#define FZ_NOTCH_KT_SAT 0.18
 
 /** Discretisation of every beam of a case. */
 typedef struct fz_discretization {

@@ -95,10 +95,13 @@ static int notch_cuts(fz_beam *bm, const fz_beam_break *breaks, int nbreaks,
   return 0;
 }
 
-double fz_beam_notch_factor(const fz_beam *bm, double s0) {
+/* The law's half-thickness h at s0 and its slope and curvature there
+ * (mm, -, 1/mm), of a profile symmetric about the centre line; 0 when the
+ * notch model is off. */
+static int notch_geometry(const fz_beam *bm, double s0, double g[3]) {
   double lo = 0.0, hi = bm->L, d, c, tm, t0, tp;
   if (!bm->notch)
-    return 1.0;
+    return 0;
   for (int i = 0; i + 1 < bm->ncuts; ++i)
     if (s0 >= bm->cuts[i] && s0 <= bm->cuts[i + 1]) {
       lo = bm->cuts[i];
@@ -106,7 +109,7 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
       break;
     }
   if (!(hi > lo))
-    return 1.0;
+    return 0;
   /* Central differences of the law, kept within the piece (a point closer
    * to its end than the step takes the derivatives one step in): a fixed
    * function of s0, so the discretisation converges to it. The step
@@ -116,11 +119,27 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
   tm = fz_beam_thickness(bm, c - d);
   t0 = fz_beam_thickness(bm, c);
   tp = fz_beam_thickness(bm, c + d);
-  /* The law's own thickness at s0, its slope and curvature at c: the
-   * half-thickness h = t / 2 of a profile symmetric about the centre line. */
-  return fz_notch_factor(0.5 * fz_beam_thickness(bm, s0),
-                         0.5 * (tp - tm) / (2.0 * d),
-                         0.5 * (tp - 2.0 * t0 + tm) / (d * d), bm->notch_nu);
+  g[0] = 0.5 * fz_beam_thickness(bm, s0);
+  g[1] = 0.5 * (tp - tm) / (2.0 * d);
+  g[2] = 0.5 * (tp - 2.0 * t0 + tm) / (d * d);
+  return 1;
+}
+
+double fz_beam_notch_factor(const fz_beam *bm, double s0) {
+  double g[3];
+  return notch_geometry(bm, s0, g)
+             ? fz_notch_factor(g[0], g[1], g[2], bm->notch_nu)
+             : 1.0;
+}
+
+double fz_notch_kt(double h, double dh, double d2h) {
+  const double K = h * d2h / (1.0 + dh * dh);
+  return 1.0 + 0.4 * K / (1.0 + FZ_NOTCH_KT_SAT * fabs(K));
+}
+
+double fz_beam_stress_factor(const fz_beam *bm, double s0) {
+  double g[3];
+  return notch_geometry(bm, s0, g) ? fz_notch_kt(g[0], g[1], g[2]) : 1.0;
 }
 
 /* Reference fraction sigma(u) = sum N_i(u) xi_i and its derivative. */

@@ -133,6 +133,21 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0);
  */
 double fz_notch_factor(double h, double dh, double d2h, double nu);
 
+/**
+ * The stress concentration of a surface of half-thickness h, slope h' and
+ * curvature h'' (model.notch: elasticity): the surface's bending stress
+ * over the beam's 6 M / (d t^2),
+ *   Kt = 1 + 0.4 K / (1 + FZ_NOTCH_KT_SAT |K|),  K = h h'' / (1 + h'^2),
+ * at a neck 1 + t / (5 rho) to first order. Fitted to our plane-stress FE
+ * of circular and elliptical necks (t/rho 0.025 to 1, b/a 0.25 to 4: the
+ * FE's Kt depends on t/rho alone, to 1e-3) within 0.05 %; at a fillet's
+ * start it is high (conservative) by 0.4 % to 1.9 % for t/r 0.1 to 0.5.
+ */
+double fz_notch_kt(double h, double dh, double d2h);
+
+/** fz_notch_kt of the law at s0 (mm); 1 when the notch model is off. */
+double fz_beam_stress_factor(const fz_beam *bm, double s0);
+
 /** The reference arc-length fraction sigma(u) in [0, 1] of parameter u. */
 double fz_beam_fraction(const fz_beam *bm, double u);
 

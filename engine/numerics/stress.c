@@ -115,17 +115,27 @@ static void recover(const fz_beam *bm, const loads *L, fz_beam_strain *s,
 
 /* The largest strain of either surface at u: from the section forces when
  * @p L is given (an equilibrium), else from the spline. */
+static double surface_strain(const fz_beam *bm, const loads *L,
+                             fz_beam_strain *s) {
+  if (!L) /* the moment is EI kappa, and the stress that of the section's M */
+    s->kappa /= fz_beam_notch_factor(bm, s->s0);
+  /* The surface's bending strain with its concentration (model.notch:
+   * elasticity; 1 otherwise). */
+  return fabs(s->eps) +
+         0.5 * fabs(s->kappa) * s->t * fz_beam_stress_factor(bm, s->s0);
+}
+
 static double surface(const fz_beam *bm, const double *P, const loads *L,
                       double u, int left, fz_beam_strain *st) {
   fz_beam_strain s;
+  double f;
   fz_beam_strain_at(bm, P, u, left, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, left);
-  else /* the moment is EI kappa, and the stress that of the section's M */
-    s.kappa /= fz_beam_notch_factor(bm, s.s0);
+  f = surface_strain(bm, L, &s);
   if (st)
     *st = s;
-  return fabs(s.eps) + 0.5 * fabs(s.kappa) * s.t;
+  return f;
 }
 
 /* One point of the search along a beam: a table sample, or either side of
@@ -235,7 +245,7 @@ static int beam_points(const fz_beam *bm, const double *P, const loads *L,
       recover(bm, L, &st, sm->u, sm->left);
     pt[np].u = sm->u;
     pt[np].left = sm->left;
-    pt[np].f = fabs(st.eps) + 0.5 * fabs(st.kappa) * st.t;
+    pt[np].f = surface_strain(bm, L, &st);
     pt[np].cut = cut;
     ++np;
   }

@@ -20,7 +20,10 @@
  *   nu / (1 - nu), exactly; a stored table of our plane-stress FE of
  *   notches and a filleted leaf with rigid bodies (`hinge2d ... rigid 4
  *   0.3`, RESULTS.md "Issue 19") is met within 1 % where the beam model
- *   is 1.5 % to 7 % too stiff. */
+ *   is 1.5 % to 7 % too stiff.
+ * - The stress concentration (fz_notch_kt) against the same FE's Kt, the
+ *   largest surface stress over 6 M / (d t^2): necks within 0.05 %, a
+ *   fillet's start above it (conservative) by less than 2 %. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -284,6 +287,59 @@ static void notch_fe(void) {
   }
 }
 
+/* The largest stress over the neck's nominal 6 T / (d t^2) at 1 deg. */
+static double kt_of(const char *hinge, const char *model, double t) {
+  char yaml[1024];
+  case_run r;
+  double kt = NAN;
+  snprintf(yaml, sizeof yaml,
+           "flexzoo: 1\n"
+           "cases:\n"
+           "  - name: f\n"
+           "    hinge: %s\n"
+           "    material: {E: 20000, nu: 0.3}\n"
+           "    discretization: {accuracy: 1e-9}\n"
+           "    drive: {from: 0, to: 1}\n"
+           "    output: {every: 1, quantities: [torque, stress]}\n"
+           "    model: %s\n",
+           hinge, model);
+  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
+  if (r.ok && r.res.nsamples == 2)
+    kt = case_run_slot(&r, 1, FZ_Q_STRESS)[0] /
+         (6 * fabs(case_run_slot(&r, 1, FZ_Q_TORQUE)[0]) / (t * t));
+  case_run_free(&r);
+  return kt;
+}
+
+static void notch_kt(void) {
+  /* hinge2d ... rigid 4 0.3: E du_t/ds at the surface nodes (the same at
+   * nu = 0.45 to 1e-4; ellipses of one t/rho agree to 2e-3). */
+  static const struct {
+    const char *hinge;
+    double t, kt_fe, tol_lo, tol_hi;
+  } fe[] = {
+      {"{plugin: circular, params: {gap: 20, tmin: 0.4}}", 0.4, 1.007973,
+       5e-4, 5e-4},
+      {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2, 1.039182, 5e-4,
+       5e-4},
+      {"{plugin: circular, params: {gap: 20, tmin: 10}}", 10, 1.183584, 5e-4,
+       5e-4},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 1.5, ratio: 2}}", 1.5,
+       1.058182, 5e-4, 5e-4},
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
+       1, 1.031063, 0, 0.02},
+  };
+  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
+    const double kb = kt_of(fe[i].hinge, "{notch: beam}", fe[i].t),
+                 ke = kt_of(fe[i].hinge, "{notch: elasticity}", fe[i].t),
+                 rel = ke / fe[i].kt_fe - 1;
+    tap_ok(fabs(kb - 1) < 1e-8 && rel >= -fe[i].tol_lo && rel <= fe[i].tol_hi,
+           "%s: stress over 6M/(d t^2) %.6f, FE's Kt %.6f (%+.2f %%); the beam "
+           "model's %.9f",
+           fe[i].hinge, ke, fe[i].kt_fe, 100 * rel, kb);
+  }
+}
+
 int main(void) {
   if (!(reg = case_run_registry()))
     return tap_done();
@@ -297,6 +353,7 @@ int main(void) {
   notch_monotonic();
   notch_plane_strain();
   notch_fe();
+  notch_kt();
   fz_registry_free(reg);
   tap_plan(tap_count_);
   return tap_done();

@@ -22,8 +22,10 @@
  *
  * Output, one line: the shape, bodies, refine, nu, elements, k_fe, k_beam
  * (N mm/rad: the beam model's exact stiffness, 1 / int 12 dx / (E t^3)),
- * and k_fe / k_beam - 1. Environment: CCX (default ccx), HINGE2D_DIR
- * (where the deck goes; default .). */
+ * and k_fe / k_beam - 1; for a notch or fillet also Kt, the largest
+ * surface stress over the neck's nominal 6 M / (d t^2), and where (x from
+ * the centre, mm). Environment: CCX (default ccx), HINGE2D_DIR (where the
+ * deck goes; default .). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -182,6 +184,44 @@ static double beam_compliance(const geo *g) {
     sum += simpson(g, a, b, fa, fm, fb, whole, 1e-13 * fabs(whole), 0);
   }
   return sum;
+}
+
+/* A node on the profile's upper surface, strictly between its ends. */
+static int on_surface(const geo *g, double x, double y, double tol) {
+  return fabs(x) < g->R - tol && y > 0.0 && fabs(y - notch_h(g, x)) < tol;
+}
+
+/* The largest tangential surface stress E du_t/ds (plane stress on a
+ * traction-free surface) over the surface nodes sorted by x: each from
+ * the quadratic through it and its neighbours. */
+static double surface_peak(int n, const double (*p)[2], const double (*u)[2],
+                           double *at) {
+  double best = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double a = -hypot(p[i][0] - p[i - 1][0], p[i][1] - p[i - 1][1]),
+                 b = hypot(p[i + 1][0] - p[i][0], p[i + 1][1] - p[i][1]);
+    const double la = -b / (a * (a - b)), l0 = -(a + b) / (a * b),
+                 lb = -a / (b * (b - a));
+    double tx = la * p[i - 1][0] + l0 * p[i][0] + lb * p[i + 1][0],
+           ty = la * p[i - 1][1] + l0 * p[i][1] + lb * p[i + 1][1];
+    const double tn = hypot(tx, ty);
+    const double dux = la * u[i - 1][0] + l0 * u[i][0] + lb * u[i + 1][0],
+                 duy = la * u[i - 1][1] + l0 * u[i][1] + lb * u[i + 1][1];
+    double sig;
+    tx /= tn;
+    ty /= tn;
+    sig = E_MOD * fabs(tx * dux + ty * duy);
+    if (sig > best) {
+      best = sig;
+      *at = p[i][0];
+    }
+  }
+  return best;
+}
+
+static int cmp_x(const void *a, const void *b) {
+  const double x = ((const double *)a)[0], y = ((const double *)b)[0];
+  return (x > y) - (x < y);
 }
 
 static double y_notch(double x, double eta, const void *ctx) {
@@ -427,6 +467,14 @@ int main(int argc, char **argv) {
       if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
         fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
     fputc('\n', f);
+    if (g.kind != K_LEAF) { /* the profile's upper surface, for Kt */
+      fprintf(f, "*NSET, NSET=SURF\n");
+      c = 0;
+      for (int i = 0; i < m.nn; ++i)
+        if (m.n[i].id == i && on_surface(&g, m.n[i].x, m.n[i].y, tol))
+          fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+      fputc('\n', f);
+    }
   }
   fprintf(f,
           "*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
@@ -434,9 +482,10 @@ int main(int argc, char **argv) {
           "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
           "*BOUNDARY\nFIX, 1, 2, 0.\n%d, 3, 3, 0.\n%d, 1, 2, 0.\n"
           "%d, 3, 3, %.17g\n"
-          "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n*END STEP\n",
+          "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n%s*END STEP\n",
           E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)), nu / (1 + nu),
-          m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2, m.nn + 2, THETA);
+          m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2, m.nn + 2, THETA,
+          g.kind != K_LEAF ? "*NODE PRINT, NSET=SURF\nU\n" : "");
   fclose(f);
 
   snprintf(cmd, sizeof cmd, "cd '%s' && %s hinge2d >hinge2d.log 2>&1", dir,
@@ -453,7 +502,8 @@ int main(int argc, char **argv) {
   {
     char line[512];
     double M = 0.0, Fx = 0.0, Fy = 0.0;
-    int in = 0, rows = 0;
+    static double surf[20000][4]; /* x, y, ux, uy */
+    int in = 0, rows = 0, ns = 0;
     while (fgets(line, sizeof line, f)) {
       int id;
       double fx, fy, fz;
@@ -461,7 +511,20 @@ int main(int argc, char **argv) {
         in = 1;
         continue;
       }
-      if (in && sscanf(line, "%d %lf %lf %lf", &id, &fx, &fy, &fz) == 4 &&
+      if (strstr(line, "displacements (vx,vy,vz)")) {
+        in = 2;
+        continue;
+      }
+      if (in == 2 && sscanf(line, "%d %lf %lf %lf", &id, &fx, &fy, &fz) == 4 &&
+          id >= 1 && id <= m.nn && ns < 20000) {
+        surf[ns][0] = m.n[id - 1].x;
+        surf[ns][1] = m.n[id - 1].y;
+        surf[ns][2] = fx;
+        surf[ns][3] = fy;
+        ++ns;
+        continue;
+      }
+      if (in == 1 && sscanf(line, "%d %lf %lf %lf", &id, &fx, &fy, &fz) == 4 &&
           id >= 1 && id <= m.nn) {
         const double x = m.n[id - 1].x, y = m.n[id - 1].y;
         M += x * fy - y * fx;
@@ -478,9 +541,24 @@ int main(int argc, char **argv) {
     {
       const double k_fe = fabs(M) / THETA;
       printf("%s %s %s refine %d nu %g elements %d k_fe %.10g k_beam %.10g "
-             "rel %+.6f\n",
+             "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,
              k_fe, k_beam, k_fe / k_beam - 1.0);
+      if (ns >= 3) {
+        static double p[20000][2], u[20000][2];
+        double xpeak = 0.0, peak;
+        qsort(surf, ns, sizeof surf[0], cmp_x);
+        for (int i = 0; i < ns; ++i) {
+          p[i][0] = surf[i][0];
+          p[i][1] = surf[i][1];
+          u[i][0] = surf[i][2];
+          u[i][1] = surf[i][3];
+        }
+        peak = surface_peak(ns, (const double(*)[2])p, (const double(*)[2])u,
+                            &xpeak);
+        printf(" Kt %.6f at %.4g", peak / (6.0 * fabs(M) / (g.t * g.t)), xpeak);
+      }
+      putchar('\n');
       (void)Fx;
       (void)Fy;
     }

@@ -25,9 +25,11 @@ fzcsv=$out/fe-flexzoo.csv
 : >"$csv"
 : >"$fzcsv"
 
-# flexzoo GEOMETRY PLUGIN PARAMS: k(0) in the four model settings.
+# flexzoo GEOMETRY PLUGIN PARAMS T: k(0) in the four model settings, then
+# the largest stress over 6 M / (d t^2) with notch: elasticity (the neck's
+# or flat's thickness T).
 flexzoo() {
-  geo=$1 plugin=$2 params=$3
+  geo=$1 plugin=$2 params=$3 tneck=$4
   scene=$out/fe/scene.yaml
   {
     echo "flexzoo: 1"
@@ -35,7 +37,7 @@ flexzoo() {
     echo "  material: {E: 20000, nu: 0.3}"
     echo "  discretization: {accuracy: 1e-8}"
     echo "  drive: {from: 0, to: 0.01}"
-    echo "  output: {every: 0.01, quantities: [stiffness]}"
+    echo "  output: {every: 0.01, quantities: [torque, stiffness, stress]}"
     echo "cases:"
     echo "  - {name: paper, hinge: {plugin: $plugin, params: {$params}},"
     echo "     model: {notch: beam, junctions: rigid}}"
@@ -49,9 +51,14 @@ flexzoo() {
   "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
   line=$geo
   for c in paper notch junctions both; do
-    line="$line,$(sed -n 2p "$out/fe/run/$c.csv" | cut -d, -f2)"
+    line="$line,$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i }
+      NR == 2 { print $col["stiffness_Nmm_per_rad"] }' "$out/fe/run/$c.csv")"
   done
-  echo "$line" >>"$fzcsv"
+  kt=$(awk -F, -v t="$tneck" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i }
+    NR == 3 { T = $col["torque_Nmm"]; if (T < 0) T = -T
+              printf "%.6f", $col["stress_max_MPa"] / (6 * T / (t * t)) }' \
+    "$out/fe/run/notch.csv")
+  echo "$line,$kt" >>"$fzcsv"
 }
 # fe KIND ARGS...: both body models at refinements 2 and 4
 fe() {
@@ -63,23 +70,23 @@ fe() {
 }
 for t in 0.4 1 2 3.5 5 10; do # t/R 0.04 .. 1
   fe circular 10 $t
-  flexzoo "circular R 10 t $t" circular "gap: 20, tmin: $t"
+  flexzoo "circular R 10 t $t" circular "gap: 20, tmin: $t" $t
 done
 for abt in "10 5 0.5" "10 5 2" "10 20 0.5" "10 20 1.5" "10 20 5" \
   "10 40 0.75" "20 5 1"; do # t/rho 0.025 .. 1
   set -- $abt
   fe elliptical $1 $2 $3
   flexzoo "elliptical a $1 b $2 t $3" elliptical \
-    "$(awk -v a=$1 -v b=$2 -v t=$3 'BEGIN { printf "gap: %g, tmin: %g, ratio: %.10g", 2 * a, t, b / a }')"
+    "$(awk -v a=$1 -v b=$2 -v t=$3 'BEGIN { printf "gap: %g, tmin: %g, ratio: %.10g", 2 * a, t, b / a }')" $3
 done
 for ltr in "20 0.5 5" "20 1 5" "20 2.5 5" "20 1 2" "20 5 5"; do # t/r 0.1 .. 1
   set -- $ltr
   fe fillet $1 $2 $3
-  flexzoo "fillet L $1 t $2 r $3" filleted-leaf "gap: $1, thickness: $2, fillet: $3"
+  flexzoo "fillet L $1 t $2 r $3" filleted-leaf "gap: $1, thickness: $2, fillet: $3" $2
 done
 for L in 40 20 10 4; do # t/L 0.025 .. 0.25
   fe leaf $L 1
-  flexzoo "leaf L $L t 1" leaf "gap: $L, thickness: 1"
+  flexzoo "leaf L $L t 1" leaf "gap: $L, thickness: 1" 1
 done
 
 # fe.md: one row per geometry, the finer mesh's numbers.
@@ -101,6 +108,7 @@ awk -F, -v fecsv="$csv" '
       g = geo(line); b = (line ~ / rigid /) ? "rigid" : "elastic"
       k = field(line, "k_fe")
       if (line ~ / refine 4 /) fe[g, b] = k; else coarse[g, b] = k
+      if (line ~ / refine 4 / && b == "rigid") kt[g] = field(line, "Kt")
     }
     print "| geometry (mm) | FE k, rigid bodies | FE k, one piece | FE mesh error | paper model vs rigid | notch: elasticity vs rigid | paper model vs one piece | notch: elasticity, junctions: elastic vs one piece |"
     print "|---|---|---|---|---|---|---|---|"
@@ -112,5 +120,13 @@ awk -F, -v fecsv="$csv" '
     if (m2 < 0) m2 = -m2
     printf "| %s | %.6g | %.6g | %.0e | %s | %s | %s | %s |\n", g, r, e,
       (m1 > m2 ? m1 : m2), pc($2, r), pc($3, r), pc($2, e), pc($5, e)
+    if (kt[g] != "") { ++nk; kg[nk] = g; kf[nk] = kt[g]; kz[nk] = $6 }
+  }
+  END {
+    print ""
+    print "| geometry (mm) | FE Kt (rigid bodies) | notch: elasticity | error |"
+    print "|---|---|---|---|"
+    for (i = 1; i <= nk; ++i)
+      printf "| %s | %.4f | %.4f | %s |\n", kg[i], kf[i], kz[i], pc(kz[i], kf[i])
   }' "$fzcsv" >"$out/fe.md"
 cat "$out/fe.md"
