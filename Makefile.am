@@ -546,7 +546,7 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
 # The beam model against 2-D plane-stress FE of the one-piece hinge
-# (issue 19; needs ccx, Debian calculix-ccx), about 3 minutes.
+# (issue 19; needs ccx, Debian calculix-ccx), about 10 minutes.
 bench-fe: tests/bench/fe/hinge2d$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
 	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \

@@ -322,7 +322,9 @@ static int cmd_describe(const options *o) {
              "beyond %g. junctions: elastic (the paper: "
              "rigid) gives every clamped end %g t of root length (leaves "
              "within 0.4 %% of FE up to t/L = 0.25). section: plane_strain "
-             "(the paper: plane_stress) takes E / (1 - nu^2).",
+             "(the paper: plane_stress) takes E / (1 - nu^2); auto the "
+             "modulus between, from the depth over the compliant length "
+             "(within 1 %% of 3-D FE from 0.03 to 40 times it).",
              FZ_NOTCH_VALIDATED, FZ_NOTCH_VALIDATED, FZ_ROOT_LENGTH);
     printf("\nmodel (scenario key model:):\n");
     print_wrapped(text, 2);

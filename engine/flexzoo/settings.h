@@ -42,7 +42,9 @@ enum fz_junctions {
 };
 enum fz_section_model {
   FZ_SECTION_PLANE_STRESS = 0, /**< E (a thin part: the paper) */
-  FZ_SECTION_PLANE_STRAIN = 1  /**< E / (1 - nu^2) (a deep part) */
+  FZ_SECTION_PLANE_STRAIN = 1, /**< E / (1 - nu^2) (a deep part) */
+  FZ_SECTION_AUTO = 2          /**< E / (1 - nu^2 phi), phi from the depth
+                                    over the compliant length */
 };
 enum fz_notch_model {
   FZ_NOTCH_BEAM = 0,      /**< the thickness law alone (the paper) */
@@ -85,6 +87,10 @@ typedef struct fz_model_options {
  * FE's Kt of necks: 1.0080, 1.0198, 1.0392, 1.0952, 1.1836 at t/rho =
  * 0.04, 0.1, 0.2, 0.5, 1 (DESIGN.md 6.5: 1.008, 1.020, 1.039, 1.18). */
 #define FZ_NOTCH_KT_SAT 0.18
+/** section: auto: phi = x^3 / (x^3 + A x^2 + B), x the depth over the
+ * compliant length (model.c, section_phi); fitted to our 3-D FE. */
+#define FZ_SECTION_A 1.4
+#define FZ_SECTION_B 11.0
 
 /** Discretisation of every beam of a case. */
 typedef struct fz_discretization {

@@ -608,8 +608,8 @@ static const char *const kind_words[] = {"static", "dynamic", NULL};
 static const char *const format_words[] = {"csv", "json", NULL};
 static const char *const picture_words[] = {"svg", "png", NULL};
 static const char *const junction_words[] = {"rigid", "elastic", NULL};
-static const char *const section_model_words[] = {"plane_stress",
-                                                  "plane_strain", NULL};
+static const char *const section_model_words[] = {
+    "plane_stress", "plane_strain", "auto", NULL};
 static const char *const notch_words[] = {"beam", "elasticity", NULL};
 
 #define OFF(m) offsetof(fz_case, m)

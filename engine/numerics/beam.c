@@ -132,6 +132,19 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
              : 1.0;
 }
 
+void fz_beam_set_notch_nu(fz_beam *bm, double nu) {
+  if (!bm->notch)
+    return;
+  bm->notch_nu = nu;
+  for (int k = 0; k < bm->ngauss; ++k) {
+    fz_gauss_point *g = &bm->gp[k];
+    const double t = fz_beam_thickness(bm, g->s0);
+    if (g->EI != 0.0)
+      g->EI = bm->E * bm->depth * t * t * t /
+              (12.0 * fz_beam_notch_factor(bm, g->s0));
+  }
+}
+
 double fz_notch_kt(double h, double dh, double d2h) {
   const double K = h * d2h / (1.0 + dh * dh);
   return 1.0 + 0.4 * K / (1.0 + FZ_NOTCH_KT_SAT * fabs(K));

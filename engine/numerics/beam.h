@@ -145,6 +145,10 @@ double fz_notch_factor(double h, double dh, double d2h, double nu);
  */
 double fz_notch_kt(double h, double dh, double d2h);
 
+/** Rebuild the bending stiffness of the Gauss points with the notch
+ * correction's Poisson's ratio @p nu (section: auto); no-op when off. */
+void fz_beam_set_notch_nu(fz_beam *bm, double nu);
+
 /** fz_notch_kt of the law at s0 (mm); 1 when the notch model is off. */
 double fz_beam_stress_factor(const fz_beam *bm, double s0);
 

@@ -623,6 +623,55 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
   return fz_model_new_opts(type, params, mat, depth, disc, NULL, err);
 }
 
+/* section: auto. The constraint of a deep section, between plane stress
+ * (phi = 0) and plane strain (phi = 1), from the depth b over the length
+ * of the hinge's compliant region: for a neck of thickness t and root
+ * radius rho, l = rho^0.4 t^0.6 (near sqrt(rho t)); for a beam without a
+ * neck (a leaf, a filleted leaf), a quarter of its length. Fitted to our
+ * 3-D FE (C3D20, tests/bench/fe, RESULTS.md "Issue 19"): circular notches
+ * t/R = 0.04 .. 0.4 within 0.2 % and a leaf within 0.6 %, depths 0.3 to
+ * 100 mm; an elliptical notch, not fitted, within 0.4 %. One factor for the hinge,
+ * from its most compliant beam (the largest int ds / (f t^3)). */
+static double section_phi(const fz_model *m, double depth, double *ell) {
+  enum { N = 400 };
+  double worst = -1.0, phi = 0.0;
+  *ell = NAN;
+  for (int i = 0; i < m->nsplines; ++i) {
+    const fz_beam *bm = &m->beams[i];
+    const double lo = bm->law_len > 0.0 ? bm->law_off : 0.0,
+                 len = bm->law_len > 0.0 ? bm->law_len : bm->L;
+    double tmin = HUGE_VAL, tmax = 0.0, at = 0.0, compliance = 0.0, l, x;
+    int kmin = 0;
+    for (int k = 0; k <= N; ++k) {
+      const double s0 = lo + len * k / N, t = fz_beam_thickness(bm, s0);
+      compliance += (k == 0 || k == N ? 0.5 : 1.0) / (t * t * t);
+      if (t < tmin) {
+        tmin = t;
+        at = s0;
+        kmin = k;
+      }
+      tmax = fmax(tmax, t);
+    }
+    compliance /= bm->depth;
+    if (!(compliance > worst))
+      continue;
+    worst = compliance;
+    l = 0.25 * len;
+    if (tmax > 1.05 * tmin && kmin > 0 && kmin < N) {
+      const double h = 1e-3 * len,
+                   d2 = (fz_beam_thickness(bm, at + h) - 2.0 * tmin +
+                         fz_beam_thickness(bm, at - h)) /
+                        (h * h);
+      if (d2 > 0.0)
+        l = pow(2.0 / d2, 0.4) * pow(tmin, 0.6);
+    }
+    x = depth * bm->depth / l;
+    phi = x * x * x / (x * x * x + FZ_SECTION_A * x * x + FZ_SECTION_B);
+    *ell = l;
+  }
+  return phi;
+}
+
 fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
                             const fz_material *mat_given, double depth,
                             const fz_discretization *disc,
@@ -711,6 +760,17 @@ fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
     return NULL;
   }
   rc = model_finalize(m, b, mat, depth, disc, opt, err);
+  if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
+    /* The modulus E / (1 - nu^2 phi), and the in-plane nu of the notch
+     * correction between nu and nu / (1 - nu) alike. */
+    double ell;
+    const double phi = section_phi(m, depth, &ell);
+    m->stiff /= 1.0 - mat->nu * mat->nu * phi;
+    m->section_phi = phi;
+    if (opt->notch == FZ_NOTCH_ELASTICITY)
+      for (int i = 0; i < m->nsplines; ++i)
+        fz_beam_set_notch_nu(&m->beams[i], mat->nu / (1.0 - phi * mat->nu));
+  }
   rc = rc < 0 ? rc : fz_model_check(m, err);
   builder_free(b);
   if (rc < 0) {

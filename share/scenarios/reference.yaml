@@ -184,7 +184,10 @@ defaults:
                       # (default rigid)
     section: plane_stress  # plane_stress: E (a thin part, the paper) |
                       # plane_strain: E / (1 - nu^2) (a part much deeper
-                      # than sqrt(rho t)) (default plane_stress)
+                      # than sqrt(rho t)) | auto: E / (1 - nu^2 phi), phi
+                      # from the depth over the compliant length (a neck's
+                      # rho^0.4 t^0.6, else a quarter of the beam; 3-D FE:
+                      # within 1 %) (default plane_stress)
 
   # Constant loads on body 2 (default: none), a list; a case's list replaces
   # the defaults' whole. Each is a force or a moment:

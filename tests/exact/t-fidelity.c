@@ -23,7 +23,11 @@
  *   is 1.5 % to 7 % too stiff.
  * - The stress concentration (fz_notch_kt) against the same FE's Kt, the
  *   largest surface stress over 6 M / (d t^2): necks within 0.05 %, a
- *   fillet's start above it (conservative) by less than 2 %. */
+ *   fillet's start above it (conservative) by less than 2 %.
+ * - section: auto: plane stress at a small depth, plane strain at a large
+ *   one, monotonic between, and a stored table of our 3-D FE (`HINGE2D_DEPTH
+ *   = b hinge2d ... rigid 1 0.3`, C3D20, the stiffness per unit depth over
+ *   the same mesh's plane stress) met within 1 %. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -340,6 +344,77 @@ static void notch_kt(void) {
   }
 }
 
+/* k(0) (N mm/rad) of @p hinge at depth @p b (mm) with section @p sec. */
+static double k_depth(const char *hinge, double b, const char *sec) {
+  char yaml[1024];
+  case_run r;
+  double k = NAN;
+  snprintf(yaml, sizeof yaml,
+           "flexzoo: 1\n"
+           "cases:\n"
+           "  - name: f\n"
+           "    hinge: %s\n"
+           "    material: {E: 20000, nu: 0.3}\n"
+           "    section: {depth: %.17g}\n"
+           "    discretization: {accuracy: 1e-9}\n"
+           "    drive: {from: 0, to: 1}\n"
+           "    output: {every: 1, quantities: [stiffness]}\n"
+           "    model: {section: %s}\n",
+           hinge, b, sec);
+  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
+  if (r.ok && r.res.nsamples == 2)
+    k = case_run_slot(&r, 0, FZ_Q_STIFFNESS)[0];
+  case_run_free(&r);
+  return k;
+}
+
+static void section_auto(void) {
+  const char *notch = "{plugin: circular, params: {gap: 20, tmin: 1}}";
+  static const struct {
+    const char *hinge;
+    double b, ratio; /* 3-D FE: k(b) / k(plane stress) */
+  } fe[] = {
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 3, 1.0104356},
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 10, 1.0607953},
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 30, 1.0865708},
+      {"{plugin: circular, params: {gap: 20, tmin: 4}}", 10, 1.0217072},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 1, ratio: 2}}", 10,
+       1.0675425},
+      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 10, 1.0333498},
+      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 30, 1.0751416},
+  };
+  {
+    const double r0 = k_depth(notch, 0.01, "auto") /
+                      k_depth(notch, 0.01, "plane_stress"),
+                 r1 = k_depth(notch, 1e4, "auto") /
+                      k_depth(notch, 1e4, "plane_strain");
+    tap_ok(fabs(r0 - 1) < 1e-8 && fabs(r1 - 1) < 1e-4,
+           "section auto: plane stress at 0.01 mm deep (%.2g), plane strain "
+           "at 10 m (%.2g)",
+           r0 - 1, r1 - 1);
+  }
+  {
+    double prev = 0;
+    int ok = 1;
+    for (double b = 0.1; b < 2000; b *= 2) {
+      const double r = k_depth(notch, b, "auto") / b;
+      if (!(r > prev))
+        ok = 0;
+      prev = r;
+    }
+    tap_ok(ok, "section auto: k / depth rises monotonically with the depth "
+               "(%.6g N mm/rad per mm at 1.6 m)",
+           prev);
+  }
+  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
+    const double r = k_depth(fe[i].hinge, fe[i].b, "auto") /
+                     k_depth(fe[i].hinge, fe[i].b, "plane_stress");
+    tap_ok(fabs(r / fe[i].ratio - 1) < 0.01,
+           "%s %g mm deep: auto raises k by %+.2f %%, 3-D FE by %+.2f %%",
+           fe[i].hinge, fe[i].b, 100 * (r - 1), 100 * (fe[i].ratio - 1));
+  }
+}
+
 int main(void) {
   if (!(reg = case_run_registry()))
     return tap_done();
@@ -354,6 +429,7 @@ int main(void) {
   notch_plane_strain();
   notch_fe();
   notch_kt();
+  section_auto();
   fz_registry_free(reg);
   tap_plan(tap_count_);
   return tap_done();

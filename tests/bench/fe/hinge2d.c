@@ -224,6 +224,83 @@ static int cmp_x(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* The 3-D deck (HINGE2D_DEPTH): the 2-D mesh extruded into C3D20 bricks
+ * through half the depth, z from 0 (the mid-plane, symmetric: u_z = 0) to
+ * b/2 (a free face), the layers finer towards the free face where the
+ * anticlastic boundary layer is; the material's own E and nu. Node of 2-D
+ * node i at level k (0 .. 2 nz, odd: mid-layer): k nn + i + 1. */
+static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
+                          double xr, double nu, double depth, int nz) {
+  const int nn = m->nn, levels = 2 * nz + 1;
+  const double tol = 1e-7 * (g->R + g->L + g->t);
+  double z[2 * 64 + 1];
+  int c;
+  /* 2-D mid-side nodes: at the mid-layers only the corners have nodes. */
+  char *mid = calloc((size_t)nn, 1);
+  for (int e = 0; e < m->ne; ++e)
+    for (int k = 4; k < 8; ++k)
+      mid[m->n[m->el[e][k]].id] = 1;
+  for (int k = 0; k < levels; ++k) {
+    const double s = 1.0 - (double)k / (levels - 1);
+    z[k] = 0.5 * depth * (1.0 - s * s);
+  }
+  fprintf(f, "*NODE\n");
+  for (int k = 0; k < levels; ++k)
+    for (int i = 0; i < nn; ++i)
+      if (m->n[i].id == i && (k % 2 == 0 || !mid[i]))
+        fprintf(f, "%d, %.15g, %.15g, %.15g\n", k * nn + i + 1, X0 + m->n[i].x,
+                Y0 + m->n[i].y, z[k]);
+  fprintf(f, "%d, %.15g, %.15g, 0\n", levels * nn + 1, X0 + xr, Y0); /* REF */
+  fprintf(f, "%d, %.15g, %.15g, 0\n", levels * nn + 2, X0 + xr, Y0); /* ROT */
+  fprintf(f, "*ELEMENT, TYPE=C3D20, ELSET=EALL\n");
+  for (int l = 0; l < nz; ++l)
+    for (int e = 0; e < m->ne; ++e) {
+      const int *q = m->el[e];
+      const int b0 = 2 * l * nn, bm = (2 * l + 1) * nn, b1 = (2 * l + 2) * nn;
+      int v[20];
+      for (int k = 0; k < 4; ++k) {
+        v[k] = b0 + m->n[q[k]].id + 1;            /* bottom corners */
+        v[4 + k] = b1 + m->n[q[k]].id + 1;        /* top corners */
+        v[8 + k] = b0 + m->n[q[4 + k]].id + 1;    /* bottom mid-sides */
+        v[12 + k] = b1 + m->n[q[4 + k]].id + 1;   /* top mid-sides */
+        v[16 + k] = bm + m->n[q[k]].id + 1;       /* vertical mid-edges */
+      }
+      fprintf(f, "%d", l * m->ne + e + 1);
+      for (int k = 0; k < 20; ++k)
+        fprintf(f, ",%s%d", k == 15 ? "\n" : " ", v[k]);
+      fputc('\n', f);
+    }
+  fprintf(f, "*NSET, NSET=FIX\n");
+  c = 0;
+  for (int k = 0; k < levels; ++k)
+    for (int i = 0; i < nn; ++i)
+      if (m->n[i].id == i && fabs(m->n[i].x - xl) < tol &&
+          (k % 2 == 0 || !mid[i]))
+        fprintf(f, "%d,%s", k * nn + i + 1, ++c % 8 ? "" : "\n");
+  fprintf(f, "\n*NSET, NSET=TIE\n");
+  c = 0;
+  for (int k = 0; k < levels; ++k)
+    for (int i = 0; i < nn; ++i)
+      if (m->n[i].id == i && fabs(m->n[i].x - xr) < tol &&
+          (k % 2 == 0 || !mid[i]))
+        fprintf(f, "%d,%s", k * nn + i + 1, ++c % 8 ? "" : "\n");
+  fprintf(f, "\n*NSET, NSET=ZSYM\n");
+  c = 0;
+  for (int i = 0; i < nn; ++i) /* (the tied and fixed faces are held) */
+    if (m->n[i].id == i && fabs(m->n[i].x - xl) >= tol &&
+        fabs(m->n[i].x - xr) >= tol)
+      fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+  fprintf(f, "\n*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
+             "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
+             "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
+             "*BOUNDARY\nFIX, 1, 3, 0.\nZSYM, 3, 3, 0.\n%d, 3, 3, 0.\n"
+             "%d, 1, 2, 0.\n%d, 3, 3, %.17g\n"
+             "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n*END STEP\n",
+          E_MOD, nu, levels * nn + 1, levels * nn + 2, levels * nn + 1,
+          levels * nn + 2, levels * nn + 2, THETA);
+  free(mid);
+}
+
 static double y_notch(double x, double eta, const void *ctx) {
   return eta * notch_h(ctx, x);
 }
@@ -291,6 +368,12 @@ int main(int argc, char **argv) {
   const char *kind = argc > 1 ? argv[1] : "";
   const char *ccx = getenv("CCX") ? getenv("CCX") : "ccx";
   const char *dir = getenv("HINGE2D_DIR") ? getenv("HINGE2D_DIR") : ".";
+  /* 3-D of this depth (mm) instead of plane stress; or plane strain */
+  const double depth = getenv("HINGE2D_DEPTH") ? atof(getenv("HINGE2D_DEPTH"))
+                                               : 0.0;
+  const int strain = getenv("HINGE2D_SECTION") &&
+                     strcmp(getenv("HINGE2D_SECTION"), "strain") == 0;
+  const int nz = 8, levels = depth > 0.0 ? 2 * nz + 1 : 1;
   geo g = {0};
   int elastic, refine, ny, np, at;
   double nu, k_beam, xl, xr;
@@ -437,8 +520,12 @@ int main(int argc, char **argv) {
   f = fopen(path, "w");
   if (!f)
     return 1;
-  fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n*NODE\n", kind, shape,
+  fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n", kind, shape,
           elastic ? "elastic" : "rigid", refine, nu);
+  if (depth > 0.0)
+    write_deck_3d(f, &m, &g, xl, xr, nu, depth, nz);
+  else {
+  fprintf(f, "*NODE\n");
   {
     /* only the merged representatives, each once */
     for (int i = 0; i < m.nn; ++i)
@@ -483,9 +570,11 @@ int main(int argc, char **argv) {
           "*BOUNDARY\nFIX, 1, 2, 0.\n%d, 3, 3, 0.\n%d, 1, 2, 0.\n"
           "%d, 3, 3, %.17g\n"
           "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n%s*END STEP\n",
-          E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)), nu / (1 + nu),
-          m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2, m.nn + 2, THETA,
+          strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
+          strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1,
+          m.nn + 2, m.nn + 2, THETA,
           g.kind != K_LEAF ? "*NODE PRINT, NSET=SURF\nU\n" : "");
+  }
   fclose(f);
 
   snprintf(cmd, sizeof cmd, "cd '%s' && %s hinge2d >hinge2d.log 2>&1", dir,
@@ -525,8 +614,8 @@ int main(int argc, char **argv) {
         continue;
       }
       if (in == 1 && sscanf(line, "%d %lf %lf %lf", &id, &fx, &fy, &fz) == 4 &&
-          id >= 1 && id <= m.nn) {
-        const double x = m.n[id - 1].x, y = m.n[id - 1].y;
+          id >= 1 && id <= levels * m.nn) {
+        const double x = m.n[(id - 1) % m.nn].x, y = m.n[(id - 1) % m.nn].y;
         M += x * fy - y * fx;
         Fx += fx;
         Fy += fy;
@@ -539,12 +628,18 @@ int main(int argc, char **argv) {
       return 1;
     }
     {
-      const double k_fe = fabs(M) / THETA;
+      /* per unit depth: the half-depth's moment twice, over the depth */
+      const double k_fe =
+          depth > 0.0 ? 2.0 * fabs(M) / THETA / depth : fabs(M) / THETA;
       printf("%s %s %s refine %d nu %g elements %d k_fe %.10g k_beam %.10g "
              "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,
              k_fe, k_beam, k_fe / k_beam - 1.0);
-      if (ns >= 3) {
+      if (depth > 0.0)
+        printf(" depth %g", depth);
+      else if (strain)
+        printf(" section strain");
+      if (ns >= 3 && depth <= 0.0 && !strain) {
         static double p[20000][2], u[20000][2];
         double xpeak = 0.0, peak;
         qsort(surf, ns, sizeof surf[0], cmp_x);

@@ -5,7 +5,13 @@
 # mesh refinements 2 and 4 (their difference is the FE's own error), and
 # flexzoo itself on the same geometry in four model settings.
 #
-#   run-fe.sh RESULTS_DIR        (make bench-fe; about 3 minutes)
+#   run-fe.sh RESULTS_DIR        (make bench-fe; about 10 minutes)
+#
+# Then the depth: the same 2-D meshes (refinement 1) extruded into C3D20
+# bricks (HINGE2D_DEPTH, symmetric about the mid-plane) at depths 0.3 to
+# 100 mm, their stiffness per unit depth over the plane-stress mesh's,
+# against flexzoo's section: auto over plane_stress (RESULTS_DIR/fe-3d.csv,
+# the second table of fe.md).
 #
 # Writes RESULTS_DIR/fe.csv (hinge2d's lines), RESULTS_DIR/fe-flexzoo.csv
 # (geometry, then k at 0 deg for each model setting, N mm/rad) and
@@ -17,7 +23,52 @@ out=${1:?usage: run-fe.sh RESULTS_DIR}
 mkdir -p "$out/fe" || exit 1
 command -v "${CCX:-ccx}" >/dev/null 2>&1 || {
   echo "run-fe.sh: no ccx (Debian: calculix-ccx); nothing measured" >"$out/fe.md"
-  cat "$out/fe.md"
+  
+# 3-D: k(b) / k(plane stress), FE and flexzoo's section: auto.
+fe3d=$out/fe-3d.csv
+: >"$fe3d"
+kfe() { awk '{ for (i = 1; i < NF; ++i) if ($i == "k_fe") print $(i + 1) }'; }
+depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
+  name=$1 plugin=$2 params=$3
+  shift 3
+  ps=$(HINGE2D_DIR=$out/fe "$HINGE2D" "$@" rigid 1 0.3 | kfe) || exit 1
+  for b in 0.3 1 3 10 30 100; do
+    k3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=$b "$HINGE2D" "$@" rigid 1 0.3 | kfe) ||
+      exit 1
+    scene=$out/fe/depth.yaml
+    {
+      echo "flexzoo: 1"
+      echo "defaults:"
+      echo "  material: {E: 20000, nu: 0.3}"
+      echo "  section: {depth: $b}"
+      echo "  discretization: {accuracy: 1e-8}"
+      echo "  drive: {from: 0, to: 0.01}"
+      echo "  output: {every: 0.01, quantities: [stiffness]}"
+      echo "cases:"
+      for sec in plane_stress auto; do
+        echo "  - {name: $sec, hinge: {plugin: $plugin, params: {$params}},"
+        echo "     model: {section: $sec}}"
+      done
+    } >"$scene"
+    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    kps=$(sed -n 2p "$out/fe/run/plane_stress.csv" | cut -d, -f2)
+    kau=$(sed -n 2p "$out/fe/run/auto.csv" | cut -d, -f2)
+    echo "$name,$b,$(awk -v a=$k3 -v b=$ps 'BEGIN { print a / b }'),$(awk -v a=$kau -v b=$kps 'BEGIN { print a / b }')" >>"$fe3d"
+  done
+}
+depth3d "circular R 10 t 0.4" circular "gap: 20, tmin: 0.4" circular 10 0.4
+depth3d "circular R 10 t 1" circular "gap: 20, tmin: 1" circular 10 1
+depth3d "circular R 10 t 4" circular "gap: 20, tmin: 4" circular 10 4
+depth3d "elliptical a 10 b 20 t 1" elliptical "gap: 20, tmin: 1, ratio: 2" \
+  elliptical 10 20 1
+depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
+{
+  echo ""
+  echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
+  echo "|---|---|---|---|---|"
+  awk -F, '{ printf "| %s | %g | %.5f | %.5f | %+.2f %% |\n", $1, $2, $3, $4, 100 * ($4 / $3 - 1) }' "$fe3d"
+} >>"$out/fe.md"
+cat "$out/fe.md"
   exit 0
 }
 csv=$out/fe.csv
@@ -129,4 +180,49 @@ awk -F, -v fecsv="$csv" '
     for (i = 1; i <= nk; ++i)
       printf "| %s | %.4f | %.4f | %s |\n", kg[i], kf[i], kz[i], pc(kz[i], kf[i])
   }' "$fzcsv" >"$out/fe.md"
+
+# 3-D: k(b) / k(plane stress), FE and flexzoo's section: auto.
+fe3d=$out/fe-3d.csv
+: >"$fe3d"
+kfe() { awk '{ for (i = 1; i < NF; ++i) if ($i == "k_fe") print $(i + 1) }'; }
+depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
+  name=$1 plugin=$2 params=$3
+  shift 3
+  ps=$(HINGE2D_DIR=$out/fe "$HINGE2D" "$@" rigid 1 0.3 | kfe) || exit 1
+  for b in 0.3 1 3 10 30 100; do
+    k3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=$b "$HINGE2D" "$@" rigid 1 0.3 | kfe) ||
+      exit 1
+    scene=$out/fe/depth.yaml
+    {
+      echo "flexzoo: 1"
+      echo "defaults:"
+      echo "  material: {E: 20000, nu: 0.3}"
+      echo "  section: {depth: $b}"
+      echo "  discretization: {accuracy: 1e-8}"
+      echo "  drive: {from: 0, to: 0.01}"
+      echo "  output: {every: 0.01, quantities: [stiffness]}"
+      echo "cases:"
+      for sec in plane_stress auto; do
+        echo "  - {name: $sec, hinge: {plugin: $plugin, params: {$params}},"
+        echo "     model: {section: $sec}}"
+      done
+    } >"$scene"
+    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    kps=$(sed -n 2p "$out/fe/run/plane_stress.csv" | cut -d, -f2)
+    kau=$(sed -n 2p "$out/fe/run/auto.csv" | cut -d, -f2)
+    echo "$name,$b,$(awk -v a=$k3 -v b=$ps 'BEGIN { print a / b }'),$(awk -v a=$kau -v b=$kps 'BEGIN { print a / b }')" >>"$fe3d"
+  done
+}
+depth3d "circular R 10 t 0.4" circular "gap: 20, tmin: 0.4" circular 10 0.4
+depth3d "circular R 10 t 1" circular "gap: 20, tmin: 1" circular 10 1
+depth3d "circular R 10 t 4" circular "gap: 20, tmin: 4" circular 10 4
+depth3d "elliptical a 10 b 20 t 1" elliptical "gap: 20, tmin: 1, ratio: 2" \
+  elliptical 10 20 1
+depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
+{
+  echo ""
+  echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
+  echo "|---|---|---|---|---|"
+  awk -F, '{ printf "| %s | %g | %.5f | %.5f | %+.2f %% |\n", $1, $2, $3, $4, 100 * ($4 / $3 - 1) }' "$fe3d"
+} >>"$out/fe.md"
 cat "$out/fe.md"
