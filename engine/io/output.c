@@ -198,6 +198,13 @@ int fz_json_begin(FILE *f, const fz_case *c, const fz_run_result *res) {
     fz_json_number(f, c->material.safety_factor);
     fputs("}, \"depth_mm\": ", f);
     fz_json_number(f, c->depth);
+    fprintf(f, ", \"model\": {\"notch\": \"%s\", \"junctions\": \"%s\", "
+               "\"section\": \"%s\"}",
+            c->model.notch == FZ_NOTCH_ELASTICITY ? "elasticity" : "beam",
+            c->model.junctions == FZ_JUNCTIONS_ELASTIC ? "elastic" : "rigid",
+            c->model.section == FZ_SECTION_AUTO           ? "auto"
+            : c->model.section == FZ_SECTION_PLANE_STRAIN ? "plane_strain"
+                                                          : "plane_stress");
     fprintf(f,
             ",\n    \"discretization\": {\"control_points\": %d, \"degree\": "
             "%d, \"quadrature\": %d, \"knots\": \"%s\", "

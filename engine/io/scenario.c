@@ -2344,6 +2344,11 @@ void fz_case_defaults(fz_case *c) {
   c->material.nu = 0.45;
   c->material.density = 1.2e-9;
   c->depth = 1.0;
+  /* The real, one-piece part (DESIGN.md 6.5); the paper's beam model is
+   * model: {notch: beam, junctions: rigid, section: plane_stress}. */
+  c->model.notch = FZ_NOTCH_ELASTICITY;
+  c->model.junctions = FZ_JUNCTIONS_ELASTIC;
+  c->model.section = FZ_SECTION_AUTO;
   c->disc.control_points = 6;
   c->disc.degree = 3;
   c->disc.quadrature = 4;

@@ -455,8 +455,24 @@ int fz_model_body_outline(const fz_model *m, const double *q, int body,
     if (cn->body != body ||
         (cn->type != FZ_C_BODY_POINT && cn->type != FZ_C_BODY_ORTHO))
       continue;
-    v[0] = body ? c * cn->r[0] - s * cn->r[1] : cn->r[0];
-    v[1] = body ? s * cn->r[0] + c * cn->r[1] : cn->r[1];
+    double r[2] = {cn->r[0], cn->r[1]};
+    if (cn->type == FZ_C_BODY_POINT && cn->s1.spline >= 0 &&
+        cn->s1.spline < m->nsplines) {
+      /* Elastic junctions weld the beam inside the body, its extension
+       * beyond the body's edge: draw the edge where the law ends. */
+      const fz_beam *bm = &m->beams[cn->s1.spline];
+      if (bm->law_len > 0.0) {
+        const int start = cn->s1.u < 0.5;
+        const double e = start ? bm->law_off
+                               : bm->L - bm->law_off - bm->law_len;
+        double x[2], tg[2];
+        fz_beam_exact_point(bm, start ? 0.0 : 1.0, x, tg);
+        r[0] += (start ? e : -e) * tg[0];
+        r[1] += (start ? e : -e) * tg[1];
+      }
+    }
+    v[0] = body ? c * r[0] - s * r[1] : r[0];
+    v[1] = body ? s * r[0] + c * r[1] : r[1];
     if (cn->type == FZ_C_BODY_ORTHO) {
       if (!have_edge) {
         edge[0] = v[0];

@@ -7,6 +7,8 @@
 flexzoo: 1
 
 defaults:
+  # the paper's beam model, whose exact solutions the settings were chosen by
+  model: {notch: beam, junctions: rigid, section: plane_stress}
   material: {E: 20000, nu: 0.45, density: 1.2e-9}  # MPa, -, t/mm^3
   section: {depth: 1}                               # mm
   discretization: {degree: 5, quadrature: 6, knots: graded}

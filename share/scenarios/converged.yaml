@@ -1,5 +1,7 @@
-# The paper's five seed hinges converged: the same model as paper.yaml, with
-# the discretisation chosen by flexzoo until its error estimate is below
+# The paper's five seed hinges converged, as the real, one-piece parts
+# (the default model, DESIGN.md 6.5: notches corrected to 2-D elasticity,
+# elastic junctions, the section's depth; paper.yaml keeps the paper's beam
+# model), with the discretisation chosen by flexzoo until its error estimate is below
 # 1e-9 (torque relative to its largest value, body-2 point relative to the
 # hinge's size; flexzoo(1), discretization.accuracy). Each CASE.json says
 # what was chosen and the estimate reached (error_estimate). The same

@@ -170,24 +170,26 @@ defaults:
     # inertia: 2.4e-2 # t mm^2 about the frame origin, >= 0; overrides
                       # mass (width^2 + height^2) / 12
   model:              # how the beams stand for the real, one-piece hinge
-    notch: beam       # beam: the thickness law alone (the paper) | elasticity:
+    notch: elasticity # beam: the thickness law alone (the paper) | elasticity:
                       # where the thickness varies, EI corrected to 2-D
                       # elasticity from the law's slope and curvature (notches
                       # and fillets: within 1 % of plane-stress FE for t/rho
                       # up to 0.5, warned beyond; the beam model is 0.4 t/rho
-                      # too stiff) (default beam)
-    junctions: rigid  # rigid: beams clamped in rigid bodies (the paper) |
+                      # too stiff) (default elasticity)
+    junctions: elastic # rigid: beams clamped in rigid bodies (the paper) |
                       # elastic: the bodies are of the beams' material, each
                       # clamped end turns at its root as if 0.42 t longer
                       # (2-D FE of leaves in blocks: within 0.5 % for t/L up
                       # to 0.25, where rigid clamps are 2-22 % too stiff)
-                      # (default rigid)
-    section: plane_stress  # plane_stress: E (a thin part, the paper) |
+                      # (default elastic)
+    section: auto     # plane_stress: E (a thin part, the paper) |
                       # plane_strain: E / (1 - nu^2) (a part much deeper
                       # than sqrt(rho t)) | auto: E / (1 - nu^2 phi), phi
                       # from the depth over the compliant length (a neck's
                       # rho^0.4 t^0.6, else a quarter of the beam; 3-D FE:
-                      # within 1 %) (default plane_stress)
+                      # within 1 %) (default auto)
+  # The defaults are the real part's model (DESIGN.md 6.5); the paper's beam
+  # model is {notch: beam, junctions: rigid, section: plane_stress}.
 
   # Constant loads on body 2 (default: none), a list; a case's list replaces
   # the defaults' whole. Each is a force or a moment:

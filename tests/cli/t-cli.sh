@@ -412,6 +412,7 @@ diag "$tmp/nest.err"
 scene exact <<'EOF'
 flexzoo: 1
 defaults:
+  model: {notch: beam, junctions: rigid, section: plane_stress}  # the beam's
   drive: {from: 0, to: 90}
   discretization: {control_points: 12, degree: 5, quadrature: 6, knots: graded}
   output: {every: 10, quantities: [torque, stiffness, reference_point]}
@@ -515,6 +516,7 @@ cases:
   - name: short
     hinge: {plugin: leaf, params: {gap: 10, thickness: 0.5}}
     material: {yield_strength: 200, safety_factor: 2}
+    model: {notch: beam, junctions: rigid, section: plane_stress}
     discretization: {control_points: 16, degree: 5, quadrature: 4, knots: graded}
     drive: {to: 20}
     output: {every: 1, quantities: [torque, fixed_centrode, stress, shape],

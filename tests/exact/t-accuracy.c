@@ -36,7 +36,7 @@ static void run_yaml(run *r, const char *yaml) {
 }
 
 #define CASE_YAML                                                              \
-  "flexzoo: 1\n"                                                               \
+  "flexzoo: 1\n" PAPER_DEFAULTS ""                                                               \
   "cases:\n"                                                                   \
   "  - name: c\n"                                                              \
   "    hinge: {plugin: %s, params: {%s}}\n"                                    \

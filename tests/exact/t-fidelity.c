@@ -1,8 +1,8 @@
-/* The model against the one-piece hinge (issue 19, DESIGN.md 6.5), the
- * parts that are done: `model: {notch, junctions, section}`.
+/* The model against the one-piece hinge (issue 19, DESIGN.md 6.5):
+ * `model: {notch, junctions, section}`.
  *
- * - The paper's model stated explicitly (`junctions: rigid, section:
- *   plane_stress`) is the default's, row for row.
+ * - The default is `{notch: elasticity, junctions: elastic, section:
+ *   auto}`, row for row, and stiffer than the paper's model.
  * - Elastic junctions: every clamped end lengthened by FZ_ROOT_LENGTH t,
  *   so a leaf's stiffness is EI / (L + 2 FZ_ROOT_LENGTH t) exactly (the
  *   pure-moment solution of the longer beam), tending to EI/L as t/L -> 0,
@@ -81,14 +81,19 @@ static void paper_model(void) {
                                  "{plugin: butterfly}"};
   for (size_t i = 0; i < sizeof hinges / sizeof hinges[0]; ++i) {
     double k1, t1, z1[2], k2, t2, z2[2];
-    const int rc = run(hinges[i], "", &k1, &t1, z1) |
-                   run(hinges[i],
-                       "{notch: beam, junctions: rigid, section: plane_stress}",
-                       &k2, &t2, z2);
-    tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] && z1[1] == z2[1],
-           "%s: the paper's model stated explicitly is the default's, to the "
-           "bit (k(0) %.10g N mm/rad)",
-           hinges[i], k1);
+    double kp, tp;
+    const int rc =
+        run(hinges[i], "", &k1, &t1, z1) |
+        run(hinges[i],
+            "{notch: elasticity, junctions: elastic, section: auto}", &k2,
+            &t2, z2) |
+        run(hinges[i], "{notch: beam, junctions: rigid, section: plane_stress}",
+            &kp, &tp, NULL);
+    tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] &&
+               z1[1] == z2[1] && kp > k1,
+           "%s: the default is the real part's model stated explicitly, to "
+           "the bit (k(0) %.10g N mm/rad; the paper's %.10g)",
+           hinges[i], k1, kp);
   }
 }
 
@@ -104,7 +109,7 @@ static void leaf_junctions(void) {
     char hinge[128];
     snprintf(hinge, sizeof hinge,
              "{plugin: leaf, params: {gap: %g, thickness: %.17g}}", L, t);
-    if (run(hinge, "{junctions: elastic}", &k0, &t30, NULL) < 0) {
+    if (run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}", &k0, &t30, NULL) < 0) {
       ok = 0;
       continue;
     }
@@ -147,8 +152,8 @@ static void leaf_fe(void) {
     int rc;
     snprintf(hinge, sizeof hinge,
              "{plugin: leaf, params: {gap: %g, thickness: 1}}", fe[i].L);
-    rc = run(hinge, "{junctions: elastic}", &k0, &t30, NULL) |
-         run(hinge, "{junctions: rigid}", &kr, &tr, NULL);
+    rc = run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}", &k0, &t30, NULL) |
+         run(hinge, "{notch: beam, junctions: rigid, section: plane_stress}", &kr, &tr, NULL);
     tap_ok(rc == 0 && fabs(k0 / fe[i].k_fe - 1) < 0.01,
            "leaf t/L = %g one piece with its bodies: elastic junctions %.6g "
            "N mm/rad, plane-stress FE %.6g (%+.2f %%); rigid clamps %+.1f %% "
@@ -161,8 +166,8 @@ static void leaf_fe(void) {
 static void notch_junctions(void) {
   double kr, tr, ke, te;
   const int rc =
-      run("{plugin: circular}", "{junctions: rigid}", &kr, &tr, NULL) |
-      run("{plugin: circular}", "{junctions: elastic}", &ke, &te, NULL);
+      run("{plugin: circular}", "{notch: beam, junctions: rigid, section: plane_stress}", &kr, &tr, NULL) |
+      run("{plugin: circular}", "{notch: beam, junctions: elastic, section: plane_stress}", &ke, &te, NULL);
   /* Its ends are the 102 mm blank: 0.42 x 102 mm more of it is little
    * next to the 2 mm neck (compliance 2 x 43 / 102^3 against the neck's
    * integral, 5e-5). */
@@ -175,8 +180,8 @@ static void notch_junctions(void) {
 static void plane_strain(void) {
   double k1, t1, k2, t2;
   const int rc =
-      run("{plugin: solid-cross}", "{section: plane_stress}", &k1, &t1, NULL) |
-      run("{plugin: solid-cross}", "{section: plane_strain}", &k2, &t2, NULL);
+      run("{plugin: solid-cross}", "{notch: beam, junctions: rigid, section: plane_stress}", &k1, &t1, NULL) |
+      run("{plugin: solid-cross}", "{notch: beam, junctions: rigid, section: plane_strain}", &k2, &t2, NULL);
   tap_ok(rc == 0 && fabs(k2 / k1 * (1 - 0.3 * 0.3) - 1) < 1e-12 &&
              fabs(t2 / t1 * (1 - 0.3 * 0.3) - 1) < 1e-12,
          "solid-cross: plane strain is E / (1 - nu^2) for E (k(0) %.10g "
@@ -191,10 +196,10 @@ static double circular_ratio(double t, const char *section) {
   double kb, ke, tq;
   snprintf(hinge, sizeof hinge, "{plugin: circular, params: {gap: 20, tmin: %g}}",
            t);
-  snprintf(model, sizeof model, "{notch: beam, section: %s}", section);
+  snprintf(model, sizeof model, "{notch: beam, junctions: rigid, section: %s}", section);
   if (run(hinge, model, &kb, &tq, NULL) < 0)
     return NAN;
-  snprintf(model, sizeof model, "{notch: elasticity, section: %s}", section);
+  snprintf(model, sizeof model, "{notch: elasticity, junctions: rigid, section: %s}", section);
   if (run(hinge, model, &ke, &tq, NULL) < 0)
     return NAN;
   return ke / kb;
@@ -250,10 +255,10 @@ static void notch_plane_strain(void) {
    * correction, so k equals plane stress at nu' times 1 / (1 - nu^2). */
   double k1, k2, tq;
   const char *hinge = "{plugin: circular, params: {gap: 20, tmin: 4}}";
-  int rc = run(hinge, "{notch: elasticity, section: plane_strain}", &k1, &tq,
+  int rc = run(hinge, "{notch: elasticity, junctions: rigid, section: plane_strain}", &k1, &tq,
                NULL);
   nu = 0.3 / 0.7;
-  rc |= run(hinge, "{notch: elasticity, section: plane_stress}", &k2, &tq,
+  rc |= run(hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", &k2, &tq,
             NULL);
   nu = 0.3;
   tap_ok(rc == 0 && fabs(k1 * (1 - 0.09) / k2 - 1) < 1e-11,
@@ -281,8 +286,8 @@ static void notch_fe(void) {
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     double kb, ke, tq;
-    const int rc = run(fe[i].hinge, "{notch: beam}", &kb, &tq, NULL) |
-                   run(fe[i].hinge, "{notch: elasticity}", &ke, &tq, NULL);
+    const int rc = run(fe[i].hinge, "{notch: beam, junctions: rigid, section: plane_stress}", &kb, &tq, NULL) |
+                   run(fe[i].hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke, &tq, NULL);
     tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
            "%s: notch elasticity %.6g N mm/rad, plane-stress FE %.6g (%+.2f "
            "%%); the beam model %+.2f %%",
@@ -334,8 +339,8 @@ static void notch_kt(void) {
        1, 1.031063, 0, 0.02},
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
-    const double kb = kt_of(fe[i].hinge, "{notch: beam}", fe[i].t),
-                 ke = kt_of(fe[i].hinge, "{notch: elasticity}", fe[i].t),
+    const double kb = kt_of(fe[i].hinge, "{notch: beam, junctions: rigid, section: plane_stress}", fe[i].t),
+                 ke = kt_of(fe[i].hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", fe[i].t),
                  rel = ke / fe[i].kt_fe - 1;
     tap_ok(fabs(kb - 1) < 1e-8 && rel >= -fe[i].tol_lo && rel <= fe[i].tol_hi,
            "%s: stress over 6M/(d t^2) %.6f, FE's Kt %.6f (%+.2f %%); the beam "
@@ -359,7 +364,7 @@ static double k_depth(const char *hinge, double b, const char *sec) {
            "    discretization: {accuracy: 1e-9}\n"
            "    drive: {from: 0, to: 1}\n"
            "    output: {every: 1, quantities: [stiffness]}\n"
-           "    model: {section: %s}\n",
+           "    model: {notch: beam, junctions: rigid, section: %s}\n",
            hinge, b, sec);
   case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
   if (r.ok && r.res.nsamples == 2)

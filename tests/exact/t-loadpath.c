@@ -168,7 +168,7 @@ static void end_loaded(int follower) {
   double wz = 0.0, wt = 0.0, dz_inext = 0.0;
   int rows = 0;
   snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
+           "flexzoo: 1\n" PAPER_DEFAULTS ""
            "cases:\n"
            "  - name: cantilever\n"
            "    hinge: {plugin: leaf}\n"
@@ -219,7 +219,7 @@ static void buckling(void) {
   const double Pe = M_PI * M_PI * EI / (4.0 * L * L);
   const double Pc = 0.5 * EA * (1.0 - sqrt(1.0 - 4.0 * Pe / EA));
   run r;
-  run_yaml(&r, "flexzoo: 1\n"
+  run_yaml(&r, "flexzoo: 1\n" PAPER_DEFAULTS ""
                "cases:\n"
                "  - name: column\n"
                "    hinge: {plugin: leaf}\n"
@@ -249,7 +249,7 @@ static void buckling(void) {
  * sigma_a t depth / P exactly. */
 static void allowable(void) {
   run r;
-  run_yaml(&r, "flexzoo: 1\n"
+  run_yaml(&r, "flexzoo: 1\n" PAPER_DEFAULTS ""
                "cases:\n"
                "  - name: tension\n"
                "    hinge: {plugin: leaf}\n"
@@ -274,7 +274,7 @@ static void allowable(void) {
  * limit point, and the place is sharp: a path that ends just short of it
  * meets nothing, one that goes just beyond stops at the same factor. */
 #define SNAP_YAML                                                              \
-  "flexzoo: 1\n"                                                               \
+  "flexzoo: 1\n" PAPER_DEFAULTS ""                                                               \
   "cases:\n"                                                                   \
   "  - name: snap\n"                                                           \
   "    hinge: {plugin: two-flexure-cross}\n"                                   \
@@ -320,7 +320,7 @@ static void limit_point(void) {
  * torque vanishes. The buckling column goes on straight past its
  * bifurcation, reported, on its own branch. */
 #define SNAP_ARC_YAML                                                          \
-  "flexzoo: 1\n"                                                               \
+  "flexzoo: 1\n" PAPER_DEFAULTS ""                                                               \
   "cases:\n"                                                                   \
   "  - name: snap\n"                                                           \
   "    hinge: {plugin: two-flexure-cross}\n"                                   \
@@ -362,7 +362,7 @@ static void arclength(void) {
   if (a.ok && a.res.nsamples)
     th1 = a.res.samples[a.res.nsamples - 1].theta_deg;
   snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
+           "flexzoo: 1\n" PAPER_DEFAULTS ""
            "cases:\n"
            "  - name: rot\n"
            "    hinge: {plugin: two-flexure-cross}\n"
@@ -380,7 +380,7 @@ static void arclength(void) {
          "the rotation-driven path under the full loads needs no torque at "
          "the %.9g deg the arc length ends at (T = %.3g N mm)",
          th1, r.ok && r.res.nsamples == 2 ? r.res.samples[1].v[0] : NAN);
-  run_yaml(&col, "flexzoo: 1\n"
+  run_yaml(&col, "flexzoo: 1\n" PAPER_DEFAULTS ""
                  "cases:\n"
                  "  - name: column\n"
                  "    hinge: {plugin: leaf}\n"
@@ -421,7 +421,7 @@ static void refusals(void) {
     fz_error err = {0};
     fz_scenario *s;
     snprintf(yaml, sizeof yaml,
-             "flexzoo: 1\ncases:\n  - name: c\n    hinge: {plugin: leaf}\n%s",
+             "flexzoo: 1\n" PAPER_DEFAULTS "cases:\n  - name: c\n    hinge: {plugin: leaf}\n%s",
              bad[i].extra);
     s = fz_scenario_parse("r.yaml", yaml, strlen(yaml), &err);
     tap_ok(!s && strstr(err.msg, bad[i].want) &&
@@ -433,7 +433,7 @@ static void refusals(void) {
     /* Asked for by default, torque and stiffness are left out. */
     fz_error err = {0};
     const char *y =
-        "flexzoo: 1\ncases:\n  - name: c\n    hinge: {plugin: leaf}\n"
+        "flexzoo: 1\n" PAPER_DEFAULTS "cases:\n  - name: c\n    hinge: {plugin: leaf}\n"
         "    drive: {kind: load, to: 1}\n"
         "    loads: [{moment: 1}]\n";
     fz_scenario *s = fz_scenario_parse("r.yaml", y, strlen(y), &err);

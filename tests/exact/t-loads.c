@@ -46,7 +46,7 @@ static void leaf(run *r, const char *loads, const char *quantities) {
   char yaml[1024];
   snprintf(yaml, sizeof yaml,
            "flexzoo: 1\n"
-           "defaults:\n"
+           "defaults:\n" PAPER_MODEL_KEY ""
            "  discretization: {control_points: 16, degree: 5, quadrature: 4, "
            "knots: graded}\n"
            "  drive: {from: 0, to: 2}\n"
@@ -164,7 +164,7 @@ static void guided(void) {
 
 #define FOLLOWER_YAML                                                          \
   "flexzoo: 1\n"                                                               \
-  "defaults:\n"                                                                \
+  "defaults:\n" PAPER_MODEL_KEY ""                                                                \
   "  discretization: {control_points: 16, degree: 5, "                         \
   "quadrature: 4, knots: graded}\n"                                            \
   "  drive: {from: %.17g, to: %.17g}\n"                                        \
@@ -232,7 +232,7 @@ static double guided_lateral(double P) {
 }
 
 #define PRELOAD_YAML                                                           \
-  "flexzoo: 1\n"                                                               \
+  "flexzoo: 1\n" PAPER_DEFAULTS ""                                                               \
   "cases:\n"                                                                   \
   "  - name: leaf\n"                                                           \
   "    hinge: {plugin: leaf}\n"                                                \
@@ -306,7 +306,7 @@ static void errors(void) {
     run r;
     leaf(&r, bad[i].loads, "torque");
     tap_ok(!r.ok && strstr(r.err.msg, bad[i].want) &&
-               strncmp(r.err.msg, "t-loads.yaml:10:", 16) == 0,
+               strncmp(r.err.msg, "t-loads.yaml:11:", 16) == 0,
            "loads: %s is refused at its line: %s", bad[i].loads, r.err.msg);
     case_run_free(&r);
   }

@@ -113,7 +113,7 @@ static void leaf_stress(void) {
   double worst = 0.0, worst_strain = 0.0, s90 = NAN, e90 = NAN;
   int labels = 1;
   run_yaml(&r, "flexzoo: 1\n"
-               "defaults:\n" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n"
+               "defaults:\n" PAPER_MODEL_KEY "" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n"
                "  output: {every: 15, quantities: [torque, stress]}\n"
                "cases:\n"
                "  - name: leaf\n"
@@ -166,7 +166,7 @@ static void notch_stress(const char *plugin, const char *disc) {
   fz_model *m = NULL;
   snprintf(yaml, sizeof yaml,
            "flexzoo: 1\n"
-           "defaults:\n"
+           "defaults:\n" PAPER_MODEL_KEY ""
            "  discretization: %s\n"
            "  solver: {tolerance: 1e-12}\n"
            "  output: {every: 15, quantities: [torque, stress]}\n"
@@ -220,7 +220,7 @@ static void allowable(void) {
   const double exact = 2.0 * 100.0 * 100.0 / (E_MPA * 2.0) / DEG;
   const char *head =
       "flexzoo: 1\n"
-      "defaults:\n" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n";
+      "defaults:\n" PAPER_MODEL_KEY "" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n";
   char yaml[1024];
 
   snprintf(yaml, sizeof yaml,
@@ -280,7 +280,7 @@ static void leaf_shape(void) {
   double worst = 0.0, worst_t = 0.0, worst_surface = 0.0, worst_sigma = 0.0;
   size_t beams = 0, bodies = 0;
   run_yaml(&r, "flexzoo: 1\n"
-               "defaults:\n" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n"
+               "defaults:\n" PAPER_MODEL_KEY "" LEAF_CONVERGED "  solver: {tolerance: 1e-12}\n"
                "  output: {every: 5, quantities: [torque, shape],"
                " shape_every: 30, shape_points: 21}\n"
                "cases:\n"
@@ -351,7 +351,7 @@ static void clamps(const char *plugin, const char *disc) {
   int nbeams = 0, checked = 0;
   snprintf(yaml, sizeof yaml,
            "flexzoo: 1\n"
-           "defaults:\n"
+           "defaults:\n" PAPER_MODEL_KEY ""
            "  discretization: %s\n"
            "  output: {every: 15, quantities: [torque, reference_point, "
            "shape]}\n"
@@ -413,7 +413,7 @@ static void cross_stress(const char *plugin, int n, int deg, int quad) {
   for (int pass = 0; pass < 2; ++pass) {
     snprintf(yaml, sizeof yaml,
              "flexzoo: 1\n"
-             "defaults:\n"
+             "defaults:\n" PAPER_MODEL_KEY ""
              "  discretization: {control_points: %d, degree: %d, quadrature: "
              "%d, knots: graded}\n"
              "  solver: {tolerance: 1e-12}\n"
@@ -508,9 +508,9 @@ static void recovery(const char *plugin, int n) {
 
 /* ------------------------------------------- the design example --- */
 
-/* share/scenarios/design-notch.yaml: every hinge stops at its allowable
- * rotation, which for a pure moment is exact: sigma_a depth tmin^2 / 6
- * times the compliance F(L) (DESIGN.md 1). */
+/* share/scenarios/design-notch.yaml with the paper's beam model: every
+ * hinge stops at its allowable rotation, which for a pure moment is exact:
+ * sigma_a depth tmin^2 / 6 times the compliance F(L) (DESIGN.md 1). */
 static void design_example(void) {
   char path[4096];
   fz_error err = {0};
@@ -521,12 +521,17 @@ static void design_example(void) {
   sc = fz_scenario_load(path, &err);
   tap_ok(sc && sc->ncases == 3, "design-notch.yaml: 3 cases (%s)", err.msg);
   for (int k = 0; sc && k < sc->ncases; ++k) {
-    const fz_case *c = &sc->cases[k];
+    /* The example takes the real part's model (the default); the exact
+     * solution is the beam model's: the same case with the paper's. */
+    fz_case paper = sc->cases[k];
+    const fz_case *c = &paper;
     fz_run_result res;
     fz_exact ex;
     const double A[2] = {95.0, 0.0};
     double tmin = 0.0, want;
     fz_model *m;
+    paper.model = (fz_model_options){FZ_JUNCTIONS_RIGID,
+                                     FZ_SECTION_PLANE_STRESS, FZ_NOTCH_BEAM};
     memset(&res, 0, sizeof res);
     m = fz_case_build(c, reg, path, &res, &err);
     if (!m || fz_case_solve(c, m, path, &res, &err) < 0) {
@@ -559,7 +564,7 @@ static void design_example(void) {
 
 static void warnings(void) {
   run r;
-  run_yaml(&r, "flexzoo: 1\ncases:\n  - name: fat\n"
+  run_yaml(&r, "flexzoo: 1\n" PAPER_DEFAULTS "cases:\n  - name: fat\n"
                "    hinge: {plugin: circular, params: {gap: 10, tmin: 1}}\n"
                "    drive: {to: 1}\n"
                "    output: {quantities: [torque]}\n");
@@ -568,7 +573,7 @@ static void warnings(void) {
          "slenderness is warned about, once, and nothing else");
   list_warnings(&r);
   run_free(&r);
-  run_yaml(&r, "flexzoo: 1\ncases:\n  - name: thick\n"
+  run_yaml(&r, "flexzoo: 1\n" PAPER_DEFAULTS "cases:\n  - name: thick\n"
                "    hinge: {plugin: leaf, params: {thickness: 15}}\n"
                "    drive: {to: 1}\n"
                "    output: {quantities: [torque]}\n");
@@ -576,7 +581,7 @@ static void warnings(void) {
          "leaf 15 mm thick over 100 mm (t/L = 0.15): warned");
   list_warnings(&r);
   run_free(&r);
-  run_yaml(&r, "flexzoo: 1\ncases:\n  - name: paper\n"
+  run_yaml(&r, "flexzoo: 1\n" PAPER_DEFAULTS "cases:\n  - name: paper\n"
                "    hinge: {plugin: circular}\n"
                "    output: {quantities: [torque]}\n");
   tap_ok(r.ok && has_warning(&r, "strain") && r.res.nwarnings == 1,

@@ -55,7 +55,7 @@ static void hinge_run(run *r, int h, double to, double every,
                       const char *quantities, const char *loads) {
   char yaml[1024];
   snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
+           "flexzoo: 1\n" PAPER_DEFAULTS ""
            "cases:\n"
            "  - name: h\n"
            "    hinge: {plugin: %s}\n"

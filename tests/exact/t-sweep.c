@@ -20,7 +20,7 @@
 #define NV 11
 
 static const char yaml[] =
-    "flexzoo: 1\n"
+    "flexzoo: 1\n" PAPER_DEFAULTS ""
     "cases:\n"
     "  - name: notch\n"
     "    hinge: {plugin: circular}\n"

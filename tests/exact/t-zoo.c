@@ -127,7 +127,7 @@ static void run_hinge(case_run *r, const char *hinge, double to, double every,
                       const char *quantities) {
   char yaml[1024];
   snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
+           "flexzoo: 1\n" PAPER_DEFAULTS ""
            "cases:\n"
            "  - name: z\n"
            "    hinge: %s\n"
@@ -384,7 +384,7 @@ static int single_beam(const char *plugin, const char *params, double L,
   bc->kdev = 0;
   bc->kt = bc->et = bc->ez = NAN;
   snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
+           "flexzoo: 1\n" PAPER_DEFAULTS ""
            "cases:\n"
            "  - name: n\n"
            "    hinge: {plugin: %s, params: {%s}}\n"
@@ -610,7 +610,7 @@ static void arc_leaf(void) {
     case_run r;
     double ez = NAN, et = NAN;
     snprintf(yaml, sizeof yaml,
-             "flexzoo: 1\n"
+             "flexzoo: 1\n" PAPER_DEFAULTS ""
              "cases:\n"
              "  - name: a\n"
              "    hinge: {plugin: arc-leaf, params: {gap: %g, thickness: 1, "

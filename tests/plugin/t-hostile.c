@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../caserun.h"
 #include "../tap.h"
 
 #define PATH_LEN 4096
@@ -299,7 +300,7 @@ static void test_cli(void) {
   tap_sfmt(csv, sizeof csv, "%s/out/free.csv", dir);
   f = fopen(scene, "w");
   if (f) {
-    fputs("flexzoo: 1\n"
+    fputs("flexzoo: 1\n" PAPER_DEFAULTS ""
           "cases:\n"
           "  - name: free\n"
           "    hinge: {plugin: free-dof, params: {mode: 1}}\n"
@@ -310,7 +311,7 @@ static void test_cli(void) {
 
   tap_sfmt(args, sizeof args, "check '%s'", scene);
   rc = run_cli(dir, args, errf);
-  tap_ok(rc == 1 && file_contains(errf, "scene.yaml:4:39: case 'free': "
+  tap_ok(rc == 1 && file_contains(errf, "scene.yaml:6:39: case 'free': "
                                         "hinge 'free-dof': spline Q: control "
                                         "points can move freely"),
          "flexzoo check: exit %d and the culprit at FILE:LINE:COL", rc);
@@ -326,7 +327,7 @@ static void test_cli(void) {
    * so only a warning can say it, in check, in run and in CASE.json. */
   f = fopen(scene, "w");
   if (f) {
-    fputs("flexzoo: 1\n"
+    fputs("flexzoo: 1\n" PAPER_DEFAULTS ""
           "cases:\n"
           "  - name: free\n"
           "    hinge: {plugin: free-dof, params: {mode: 3}}\n"

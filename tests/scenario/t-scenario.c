@@ -123,6 +123,7 @@ static void test_share(void) {
            "paper formats csv|json, plots [svg] (the SVG only)");
     tap_ok(c->mark.line == 35 && c->mark.col == 5 &&
                c->plugin_mark.line == 36 && c->plugin_mark.col == 21 &&
+               c->model.notch == FZ_NOTCH_BEAM &&
                c->model.junctions == FZ_JUNCTIONS_RIGID &&
                c->model.section == FZ_SECTION_PLANE_STRESS,
            "paper case 2 marks %u:%u, plugin %u:%u, the paper's model",

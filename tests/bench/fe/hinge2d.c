@@ -25,7 +25,12 @@
  * and k_fe / k_beam - 1; for a notch or fillet also Kt, the largest
  * surface stress over the neck's nominal 6 M / (d t^2), and where (x from
  * the centre, mm). Environment: CCX (default ccx), HINGE2D_DIR (where the
- * deck goes; default .). */
+ * deck goes; default .); HINGE2D_DEPTH (mm): the mesh extruded into
+ * C3D20 bricks of that depth instead (HINGE2D_LAYERS through the
+ * half-depth, default 8), k per unit depth; with it HINGE2D_THETA_DEG:
+ * body 2 turned by so much with NLGEOM (finite strain, ccx's nonlinear
+ * rigid body), T_fe the torque per unit depth there (N mm / mm);
+ * HINGE2D_SECTION=strain: plane strain (CPE8 with E and nu as they are). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -230,7 +235,8 @@ static int cmp_x(const void *a, const void *b) {
  * anticlastic boundary layer is; the material's own E and nu. Node of 2-D
  * node i at level k (0 .. 2 nz, odd: mid-layer): k nn + i + 1. */
 static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
-                          double xr, double nu, double depth, int nz) {
+                          double xr, double nu, double depth, int nz,
+                          double big) {
   const int nn = m->nn, levels = 2 * nz + 1;
   const double tol = 1e-7 * (g->R + g->L + g->t);
   double z[2 * 64 + 1];
@@ -294,10 +300,16 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
              "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
              "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
              "*BOUNDARY\nFIX, 1, 3, 0.\nZSYM, 3, 3, 0.\n%d, 3, 3, 0.\n"
-             "%d, 1, 2, 0.\n%d, 3, 3, %.17g\n"
-             "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n*END STEP\n",
+             "%d, 1, 2, 0.\n",
           E_MOD, nu, levels * nn + 1, levels * nn + 2, levels * nn + 1,
-          levels * nn + 2, levels * nn + 2, THETA);
+          levels * nn + 2);
+  if (big > 0.0) /* finite strain, body 2 turned by big in ten increments */
+    fprintf(f, "*STEP, NLGEOM, INC=200\n*STATIC\n0.1, 1., 1e-5, 0.1\n"
+               "*BOUNDARY\n%d, 3, 3, %.17g\n",
+            levels * nn + 2, big);
+  else
+    fprintf(f, "%d, 3, 3, %.17g\n*STEP\n*STATIC\n", levels * nn + 2, THETA);
+  fprintf(f, "*NODE PRINT, NSET=FIX\nRF\n*END STEP\n");
   free(mid);
 }
 
@@ -373,7 +385,15 @@ int main(int argc, char **argv) {
                                                : 0.0;
   const int strain = getenv("HINGE2D_SECTION") &&
                      strcmp(getenv("HINGE2D_SECTION"), "strain") == 0;
-  const int nz = 8, levels = depth > 0.0 ? 2 * nz + 1 : 1;
+  /* HINGE2D_THETA_DEG (3-D only): turn body 2 by so much with NLGEOM and
+   * print the torque there; HINGE2D_LAYERS: bricks through the half-depth */
+  const double big = getenv("HINGE2D_THETA_DEG") && depth > 0.0
+                         ? atof(getenv("HINGE2D_THETA_DEG")) * M_PI / 180.0
+                         : 0.0;
+  const int nz = getenv("HINGE2D_LAYERS") && atoi(getenv("HINGE2D_LAYERS")) > 0
+                     ? atoi(getenv("HINGE2D_LAYERS"))
+                     : 8,
+            levels = depth > 0.0 ? 2 * nz + 1 : 1;
   geo g = {0};
   int elastic, refine, ny, np, at;
   double nu, k_beam, xl, xr;
@@ -523,7 +543,7 @@ int main(int argc, char **argv) {
   fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n", kind, shape,
           elastic ? "elastic" : "rigid", refine, nu);
   if (depth > 0.0)
-    write_deck_3d(f, &m, &g, xl, xr, nu, depth, nz);
+    write_deck_3d(f, &m, &g, xl, xr, nu, depth, nz > 64 ? 64 : nz, big);
   else {
   fprintf(f, "*NODE\n");
   {
@@ -597,7 +617,9 @@ int main(int argc, char **argv) {
       int id;
       double fx, fy, fz;
       if (strstr(line, "forces (fx,fy,fz)")) {
-        in = 1;
+        in = 1; /* NLGEOM prints every increment: keep the last */
+        M = Fx = Fy = 0.0;
+        rows = 0;
         continue;
       }
       if (strstr(line, "displacements (vx,vy,vz)")) {
@@ -631,6 +653,13 @@ int main(int argc, char **argv) {
       /* per unit depth: the half-depth's moment twice, over the depth */
       const double k_fe =
           depth > 0.0 ? 2.0 * fabs(M) / THETA / depth : fabs(M) / THETA;
+      if (big > 0.0) { /* the torque per unit depth at the angle */
+        printf("%s %s %s refine %d nu %g elements %d depth %g theta_deg %g "
+               "T_fe %.10g\n",
+               kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,
+               depth, big * 180.0 / M_PI, 2.0 * fabs(M) / depth);
+        return 0;
+      }
       printf("%s %s %s refine %d nu %g elements %d k_fe %.10g k_beam %.10g "
              "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,

@@ -13,6 +13,13 @@
 # against flexzoo's section: auto over plane_stress (RESULTS_DIR/fe-3d.csv,
 # the second table of fe.md).
 #
+# Last, large rotation: body 2 turned by 30 deg with NLGEOM (finite
+# strain) on the 3-D mesh one brick deep (1 mm; refinement 2), its torque
+# over the same mesh's k theta applied to the 2-D stiffness of refinement
+# 4 (the 3-D mesh one brick deep is 0.4 % stiffer than plane stress),
+# against flexzoo's T(30 deg) with notch: elasticity and the junctions of
+# the FE's bodies (fe-large.csv, the third table).
+#
 # Writes RESULTS_DIR/fe.csv (hinge2d's lines), RESULTS_DIR/fe-flexzoo.csv
 # (geometry, then k at 0 deg for each model setting, N mm/rad) and
 # RESULTS_DIR/fe.md, the table of RESULTS.md "Issue 19". E = 20000 MPa,
@@ -23,52 +30,7 @@ out=${1:?usage: run-fe.sh RESULTS_DIR}
 mkdir -p "$out/fe" || exit 1
 command -v "${CCX:-ccx}" >/dev/null 2>&1 || {
   echo "run-fe.sh: no ccx (Debian: calculix-ccx); nothing measured" >"$out/fe.md"
-  
-# 3-D: k(b) / k(plane stress), FE and flexzoo's section: auto.
-fe3d=$out/fe-3d.csv
-: >"$fe3d"
-kfe() { awk '{ for (i = 1; i < NF; ++i) if ($i == "k_fe") print $(i + 1) }'; }
-depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
-  name=$1 plugin=$2 params=$3
-  shift 3
-  ps=$(HINGE2D_DIR=$out/fe "$HINGE2D" "$@" rigid 1 0.3 | kfe) || exit 1
-  for b in 0.3 1 3 10 30 100; do
-    k3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=$b "$HINGE2D" "$@" rigid 1 0.3 | kfe) ||
-      exit 1
-    scene=$out/fe/depth.yaml
-    {
-      echo "flexzoo: 1"
-      echo "defaults:"
-      echo "  material: {E: 20000, nu: 0.3}"
-      echo "  section: {depth: $b}"
-      echo "  discretization: {accuracy: 1e-8}"
-      echo "  drive: {from: 0, to: 0.01}"
-      echo "  output: {every: 0.01, quantities: [stiffness]}"
-      echo "cases:"
-      for sec in plane_stress auto; do
-        echo "  - {name: $sec, hinge: {plugin: $plugin, params: {$params}},"
-        echo "     model: {section: $sec}}"
-      done
-    } >"$scene"
-    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
-    kps=$(sed -n 2p "$out/fe/run/plane_stress.csv" | cut -d, -f2)
-    kau=$(sed -n 2p "$out/fe/run/auto.csv" | cut -d, -f2)
-    echo "$name,$b,$(awk -v a=$k3 -v b=$ps 'BEGIN { print a / b }'),$(awk -v a=$kau -v b=$kps 'BEGIN { print a / b }')" >>"$fe3d"
-  done
-}
-depth3d "circular R 10 t 0.4" circular "gap: 20, tmin: 0.4" circular 10 0.4
-depth3d "circular R 10 t 1" circular "gap: 20, tmin: 1" circular 10 1
-depth3d "circular R 10 t 4" circular "gap: 20, tmin: 4" circular 10 4
-depth3d "elliptical a 10 b 20 t 1" elliptical "gap: 20, tmin: 1, ratio: 2" \
-  elliptical 10 20 1
-depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
-{
-  echo ""
-  echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
-  echo "|---|---|---|---|---|"
-  awk -F, '{ printf "| %s | %g | %.5f | %.5f | %+.2f %% |\n", $1, $2, $3, $4, 100 * ($4 / $3 - 1) }' "$fe3d"
-} >>"$out/fe.md"
-cat "$out/fe.md"
+  cat "$out/fe.md"
   exit 0
 }
 csv=$out/fe.csv
@@ -91,13 +53,13 @@ flexzoo() {
     echo "  output: {every: 0.01, quantities: [torque, stiffness, stress]}"
     echo "cases:"
     echo "  - {name: paper, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: beam, junctions: rigid}}"
+    echo "     model: {notch: beam, junctions: rigid, section: plane_stress}}"
     echo "  - {name: notch, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: elasticity, junctions: rigid}}"
+    echo "     model: {notch: elasticity, junctions: rigid, section: plane_stress}}"
     echo "  - {name: junctions, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: beam, junctions: elastic}}"
+    echo "     model: {notch: beam, junctions: elastic, section: plane_stress}}"
     echo "  - {name: both, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: elasticity, junctions: elastic}}"
+    echo "     model: {notch: elasticity, junctions: elastic, section: plane_stress}}"
   } >"$scene"
   "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
   line=$geo
@@ -204,7 +166,7 @@ depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
       echo "cases:"
       for sec in plane_stress auto; do
         echo "  - {name: $sec, hinge: {plugin: $plugin, params: {$params}},"
-        echo "     model: {section: $sec}}"
+        echo "     model: {notch: beam, junctions: rigid, section: $sec}}"
       done
     } >"$scene"
     "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
@@ -224,5 +186,50 @@ depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
   echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
   echo "|---|---|---|---|---|"
   awk -F, '{ printf "| %s | %g | %.5f | %.5f | %+.2f %% |\n", $1, $2, $3, $4, 100 * ($4 / $3 - 1) }' "$fe3d"
+} >>"$out/fe.md"
+
+# Large rotation.
+large=$out/fe-large.csv
+: >"$large"
+rotation() { # rotation NAME PLUGIN PARAMS KIND ARGS...
+  name=$1 plugin=$2 params=$3
+  shift 3
+  for bodies in rigid elastic; do
+    k3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=1 HINGE2D_LAYERS=1 "$HINGE2D" "$@" \
+      $bodies 2 0.3 | kfe) || exit 1
+    t3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=1 HINGE2D_LAYERS=1 \
+      HINGE2D_THETA_DEG=30 "$HINGE2D" "$@" $bodies 2 0.3 |
+      awk '{ for (i = 1; i < NF; ++i) if ($i == "T_fe") print $(i + 1) }') ||
+      exit 1
+    k2=$(grep "^$name $bodies refine 4 " "$csv" | kfe)
+    j=$bodies
+    scene=$out/fe/large.yaml
+    {
+      echo "flexzoo: 1"
+      echo "cases:"
+      echo "  - name: large"
+      echo "    hinge: {plugin: $plugin, params: {$params}}"
+      echo "    material: {E: 20000, nu: 0.3}"
+      echo "    discretization: {accuracy: 1e-8}"
+      echo "    drive: {from: 0, to: 30}"
+      echo "    model: {notch: elasticity, junctions: $j, section: plane_stress}"
+      echo "    output: {every: 30, quantities: [torque]}"
+    } >"$scene"
+    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    tz=$(sed -n 3p "$out/fe/run/large.csv" | cut -d, -f2)
+    echo "$name,$bodies,$k3,$t3,$k2,$tz" >>"$large"
+  done
+}
+rotation "circular R 10 t 1" circular "gap: 20, tmin: 1" circular 10 1
+rotation "circular R 10 t 2" circular "gap: 20, tmin: 2" circular 10 2
+rotation "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
+{
+  echo ""
+  echo "| geometry (mm) | bodies | FE T(30°) / (k θ) | FE T(30°), N mm | flexzoo T(30°) | error |"
+  echo "|---|---|---|---|---|---|"
+  awk -F, -v th=0.5235987755982988 '{
+    r = $4 / ($3 * th); T = $5 * th * r
+    printf "| %s | %s | %.5f | %.6g | %.6g | %+.2f %% |\n", $1, $2, r, T, $6, 100 * ($6 / T - 1)
+  }' "$large"
 } >>"$out/fe.md"
 cat "$out/fe.md"
