@@ -198,9 +198,11 @@ static int emit_shape(collect *c, const fz_path_point *pt) {
     free(at);
     return -1;
   }
-  for (int k = 0; k < n; ++k)
-    at[k] = (double)k / (n - 1);
   for (int i = 0; rc == 0 && i < fz_model_spline_count(m); ++i) {
+    double f0, f1; /* the part itself, not a junction's extension */
+    fz_model_spline_law_range(m, i, &f0, &f1);
+    for (int k = 0; k < n; ++k)
+      at[k] = f0 + (f1 - f0) * k / (n - 1);
     fz_model_spline_sections(m, pt->q, c->env.dynamic ? NULL : pt->lambda, i, n,
                              at, sec);
     for (int k = 0; k < n; ++k) {

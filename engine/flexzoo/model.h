@@ -171,6 +171,12 @@ void fz_model_spline_strain(const fz_model *m, const double *q,
                             const double *lambda, int i, double at,
                             fz_spline_state *out);
 
+/** The fractions of spline @p i between which its thickness law lies: 0
+ * and 1, or within them when elastic junctions extend it into the bodies
+ * (model.junctions: elastic), for pictures of the part itself. */
+void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
+                               double *f1);
+
 /** The same at @p n fractions @p at[k] into @p out[k], the constraint
  * forces computed once (a shape's points). */
 void fz_model_spline_sections(const fz_model *m, const double *q,

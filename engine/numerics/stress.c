@@ -410,9 +410,13 @@ static void section(const fz_model *m, const double *q, const loads *L, int i,
   const fz_beam *bm = &m->beams[i];
   const double u = fz_beam_u_of_fraction(bm, at);
   fz_beam_strain s;
+  double kt;
   fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, at >= 1.0);
+  else /* as in surface_strain */
+    s.kappa /= fz_beam_notch_factor(bm, s.s0);
+  kt = fz_beam_stress_factor(bm, s.s0);
   out->s0 = s.s0;
   out->eps = s.eps;
   out->kappa = s.kappa;
@@ -422,8 +426,20 @@ static void section(const fz_model *m, const double *q, const loads *L, int i,
     out->top[k] = s.x[k] + 0.5 * s.t * s.n[k];
     out->bottom[k] = s.x[k] - 0.5 * s.t * s.n[k];
   }
-  out->stress_top = fz_model_E(m) * (s.eps - 0.5 * s.kappa * s.t);
-  out->stress_bottom = fz_model_E(m) * (s.eps + 0.5 * s.kappa * s.t);
+  /* the surfaces' bending stress with its concentration */
+  out->stress_top = fz_model_E(m) * (s.eps - 0.5 * kt * s.kappa * s.t);
+  out->stress_bottom = fz_model_E(m) * (s.eps + 0.5 * kt * s.kappa * s.t);
+}
+
+void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
+                               double *f1) {
+  const fz_beam *bm = &m->beams[i];
+  *f0 = 0.0;
+  *f1 = 1.0;
+  if (bm->law_len > 0.0 && bm->L > 0.0) {
+    *f0 = bm->law_off / bm->L;
+    *f1 = (bm->law_off + bm->law_len) / bm->L;
+  }
 }
 
 void fz_model_spline_strain(const fz_model *m, const double *q,
