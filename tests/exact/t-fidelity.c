@@ -283,6 +283,9 @@ static void notch_fe(void) {
        1820.591733},
       {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
        130.7512938},
+      /* not among the shapes the saturation was calibrated on: t/rho 0.4 */
+      {"{plugin: parabolic, params: {gap: 10, neck: 1, blank: 11}}",
+       796.1353426},
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     double kb, ke, tq;

@@ -9,6 +9,8 @@
  *                                                  neck t, blank t + 2R
  *   hinge2d elliptical a b t BODIES [refine] [nu]  semi-axes a (along), b
  *   hinge2d fillet L t r BODIES [refine] [nu]      a leaf with fillets r
+ *   hinge2d parabolic L t H BODIES [refine] [nu]   parabolic cuts, neck t,
+ *                                                  blank H (Lobontiu's)
  *
  * bodies: rigid (the ends clamped in rigid bodies) or elastic (one piece:
  * blocks of the hinge's material, a gap wide, the notch's blank or the
@@ -130,7 +132,7 @@ static void merge(mesh *m, double tol) {
 
 /* ---- geometry --------------------------------------------------------- */
 
-enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET };
+enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET, K_PARABOLIC };
 
 typedef struct geo {
   int kind;
@@ -148,6 +150,9 @@ static double notch_h(const geo *g, double x) {
     u = x / g->a;
     d = 1.0 - u * u;
     return 0.5 * g->t + g->b * (1.0 - sqrt(d > 0.0 ? d : 0.0));
+  case K_PARABOLIC: /* from t at the neck to the blank b at the bodies */
+    u = x / g->R;
+    return 0.5 * g->t + 0.5 * (g->b - g->t) * u * u;
   case K_FILLET:
     u = g->R - fabs(x); /* distance from the body */
     if (u >= g->b)
@@ -405,12 +410,16 @@ int main(int argc, char **argv) {
            : strcmp(kind, "circular") == 0   ? K_CIRCULAR
            : strcmp(kind, "elliptical") == 0 ? K_ELLIPTICAL
            : strcmp(kind, "fillet") == 0     ? K_FILLET
+           : strcmp(kind, "parabolic") == 0  ? K_PARABOLIC
                                              : -1;
-  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET ? 3 : 2;
+  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET || g.kind == K_PARABOLIC
+           ? 3
+           : 2;
   if (g.kind < 0 || argc < 3 + np) {
     fprintf(stderr,
             "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
-            "fillet L t r,  then rigid|elastic [refine] [nu]\n");
+            "fillet L t r | parabolic L t H,  then rigid|elastic [refine] "
+            "[nu]\n");
     return 2;
   }
   at = 2 + np;
@@ -435,6 +444,12 @@ int main(int argc, char **argv) {
     g.b = atof(argv[3]);
     g.t = atof(argv[4]);
     snprintf(shape, sizeof shape, "a %g b %g t %g", g.a, g.b, g.t);
+    break;
+  case K_PARABOLIC:
+    g.R = 0.5 * atof(argv[2]);
+    g.t = atof(argv[3]);
+    g.b = atof(argv[4]);
+    snprintf(shape, sizeof shape, "L %g t %g H %g", 2 * g.R, g.t, g.b);
     break;
   default:
     g.R = 0.5 * atof(argv[2]);

@@ -97,6 +97,11 @@ for ltr in "20 0.5 5" "20 1 5" "20 2.5 5" "20 1 2" "20 5 5"; do # t/r 0.1 .. 1
   fe fillet $1 $2 $3
   flexzoo "fillet L $1 t $2 r $3" filleted-leaf "gap: $1, thickness: $2, fillet: $3" $2
 done
+for lth in "20 1 5" "20 1 11" "10 1 11" "10 2 12"; do # t/rho 0.04 .. 0.8,
+  set -- $lth                                        # not calibrated on
+  fe parabolic $1 $2 $3
+  flexzoo "parabolic L $1 t $2 H $3" parabolic "gap: $1, neck: $2, blank: $3" $2
+done
 for L in 40 20 10 4; do # t/L 0.025 .. 0.25
   fe leaf $L 1
   flexzoo "leaf L $L t 1" leaf "gap: $L, thickness: 1" 1
