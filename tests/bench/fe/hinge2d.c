@@ -132,7 +132,7 @@ static void merge(mesh *m, double tol) {
 
 /* ---- geometry --------------------------------------------------------- */
 
-enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET, K_PARABOLIC };
+enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET, K_PARABOLIC, K_CROSS };
 
 typedef struct geo {
   int kind;
@@ -321,6 +321,15 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
 static double y_notch(double x, double eta, const void *ctx) {
   return eta * notch_h(ctx, x);
 }
+/* The two-flexure cross's strips, rising and falling at 45 deg between
+ * vertical end faces: thickness t across the axis, H = t sqrt 2 upright. */
+static double y_rising(double x, double eta, const void *ctx) {
+  return x + eta * ((const geo *)ctx)->H * 0.5;
+}
+static double y_falling(double x, double eta, const void *ctx) {
+  return -x + eta * ((const geo *)ctx)->H * 0.5;
+}
+
 static double y_flat(double x, double eta, const void *ctx) {
   (void)x;
   return eta * ((const geo *)ctx)->H * 0.5;
@@ -411,6 +420,7 @@ int main(int argc, char **argv) {
            : strcmp(kind, "elliptical") == 0 ? K_ELLIPTICAL
            : strcmp(kind, "fillet") == 0     ? K_FILLET
            : strcmp(kind, "parabolic") == 0  ? K_PARABOLIC
+           : strcmp(kind, "cross") == 0      ? K_CROSS
                                              : -1;
   np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET || g.kind == K_PARABOLIC
            ? 3
@@ -418,8 +428,12 @@ int main(int argc, char **argv) {
   if (g.kind < 0 || argc < 3 + np) {
     fprintf(stderr,
             "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
-            "fillet L t r | parabolic L t H,  then rigid|elastic [refine] "
-            "[nu]\n");
+            "fillet L t r | parabolic L t H | cross G t,  then "
+            "rigid|elastic [refine] [nu]\n");
+    return 2;
+  }
+  if (g.kind == K_CROSS && strcmp(argv[2 + np], "rigid") != 0) {
+    fprintf(stderr, "hinge2d: the cross has rigid bodies only\n");
     return 2;
   }
   at = 2 + np;
@@ -433,6 +447,11 @@ int main(int argc, char **argv) {
     g.L = atof(argv[2]);
     g.t = atof(argv[3]);
     snprintf(shape, sizeof shape, "L %g t %g", g.L, g.t);
+    break;
+  case K_CROSS:
+    g.L = atof(argv[2]); /* the gap between the bodies' faces */
+    g.t = atof(argv[3]);
+    snprintf(shape, sizeof shape, "G %g t %g", g.L, g.t);
     break;
   case K_CIRCULAR:
     g.R = atof(argv[2]);
@@ -461,7 +480,21 @@ int main(int argc, char **argv) {
   ny = 8 * refine; /* elements across the thickness */
   for (int j = 0; j <= 2 * ny; ++j)
     etas[j] = -1.0 + (double)j / ny;
-  if (g.kind != K_LEAF) {
+  if (g.kind == K_CROSS) {
+    /* Two strips that overlap without touching (the two-flexure cross's
+     * leaves lie in planes of their own): the falling one's stations are
+     * shifted by a hair so that no node of one meets a node of the other. */
+    const double step = g.t / (2.0 * refine);
+    const int nx = stations(-0.5 * g.L, 0.5 * g.L, step, 1.0, step, xs, 20000);
+    g.H = g.t * sqrt(2.0);
+    block(&m, nx, ny, xs, y_rising, etas, &g);
+    for (int i = 1; i < 2 * nx; ++i)
+      xs[i] += 1e-4 * step;
+    block(&m, nx, ny, xs, y_falling, etas, &g);
+    xl = -0.5 * g.L;
+    xr = 0.5 * g.L;
+    k_beam = NAN; /* flexzoo's two-flexure-cross is the reference */
+  } else if (g.kind != K_LEAF) {
     int nx;
     nx = notch_stations(&g, 0.5 / refine, xs, 20000);
     block(&m, nx, ny, xs, y_notch, etas, &g);
@@ -589,7 +622,7 @@ int main(int argc, char **argv) {
       if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
         fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
     fputc('\n', f);
-    if (g.kind != K_LEAF) { /* the profile's upper surface, for Kt */
+    if (g.kind != K_LEAF && g.kind != K_CROSS) { /* the upper surface, Kt */
       fprintf(f, "*NSET, NSET=SURF\n");
       c = 0;
       for (int i = 0; i < m.nn; ++i)
@@ -608,7 +641,8 @@ int main(int argc, char **argv) {
           strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
           strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1,
           m.nn + 2, m.nn + 2, THETA,
-          g.kind != K_LEAF ? "*NODE PRINT, NSET=SURF\nU\n" : "");
+          g.kind != K_LEAF && g.kind != K_CROSS ? "*NODE PRINT, NSET=SURF\nU\n"
+                                                : "");
   }
   fclose(f);
 

@@ -61,7 +61,7 @@ flexzoo() {
     echo "  - {name: both, hinge: {plugin: $plugin, params: {$params}},"
     echo "     model: {notch: elasticity, junctions: elastic, section: plane_stress}}"
   } >"$scene"
-  "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+  "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
   line=$geo
   for c in paper notch junctions both; do
     line="$line,$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i }
@@ -174,7 +174,7 @@ depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
         echo "     model: {notch: beam, junctions: rigid, section: $sec}}"
       done
     } >"$scene"
-    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
     kps=$(sed -n 2p "$out/fe/run/plane_stress.csv" | cut -d, -f2)
     kau=$(sed -n 2p "$out/fe/run/auto.csv" | cut -d, -f2)
     echo "$name,$b,$(awk -v a=$k3 -v b=$ps 'BEGIN { print a / b }'),$(awk -v a=$kau -v b=$kps 'BEGIN { print a / b }')" >>"$fe3d"
@@ -220,7 +220,7 @@ rotation() { # rotation NAME PLUGIN PARAMS KIND ARGS...
       echo "    model: {notch: elasticity, junctions: $j, section: plane_stress}"
       echo "    output: {every: 30, quantities: [torque]}"
     } >"$scene"
-    "$FLEXZOO" run -q "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
     tz=$(sed -n 3p "$out/fe/run/large.csv" | cut -d, -f2)
     echo "$name,$bodies,$k3,$t3,$k2,$tz" >>"$large"
   done
@@ -236,5 +236,30 @@ rotation "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
     r = $4 / ($3 * th); T = $5 * th * r
     printf "| %s | %s | %.5f | %.6g | %.6g | %+.2f %% |\n", $1, $2, r, T, $6, 100 * ($6 / T - 1)
   }' "$large"
+} >>"$out/fe.md"
+# The two-flexure cross, rigid bodies: two strips at +-45 deg between the
+# bodies' vertical faces, overlapping without touching (refinement 4).
+{
+  echo ""
+  echo "| two-flexure cross (mm) | FE k, rigid bodies | flexzoo, junctions: rigid | error |"
+  echo "|---|---|---|---|"
+  for G in 20 50; do
+    kx=$(HINGE2D_DIR=$out/fe "$HINGE2D" cross $G 1 rigid 4 0.3 | kfe) || exit 1
+    scene=$out/fe/cross.yaml
+    {
+      echo "flexzoo: 1"
+      echo "cases:"
+      echo "  - name: cross"
+      echo "    hinge: {plugin: two-flexure-cross, params: {gap: $G, thickness: 1}}"
+      echo "    material: {E: 20000, nu: 0.3}"
+      echo "    discretization: {accuracy: 1e-8}"
+      echo "    drive: {from: 0, to: 0.01}"
+      echo "    model: {notch: beam, junctions: rigid, section: plane_stress}"
+      echo "    output: {every: 0.01, quantities: [stiffness]}"
+    } >"$scene"
+    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    kz=$(sed -n 2p "$out/fe/run/cross.csv" | cut -d, -f2)
+    awk -v g=$G -v a=$kx -v b=$kz 'BEGIN { printf "| gap %g, t 1 | %.6g | %.6g | %+.2f %% |\n", g, a, b, 100 * (b / a - 1) }'
+  done
 } >>"$out/fe.md"
 cat "$out/fe.md"
