@@ -16,10 +16,10 @@
  * exact solutions, and a scenario's default is the real part's model
  * (DESIGN.md 6.5). Goes right after "flexzoo: 1\n" in a scenario without
  * a defaults mapping of its own. */
-#define PAPER_DEFAULTS                                                        \
-  "defaults:\n  model: {notch: beam, junctions: rigid, section: "            \
+#define PAPER_DEFAULTS                                                         \
+  "defaults:\n  model: {notch: beam, junctions: rigid, section: "              \
   "plane_stress}\n"
-#define PAPER_MODEL_KEY                                                       \
+#define PAPER_MODEL_KEY                                                        \
   "  model: {notch: beam, junctions: rigid, section: plane_stress}\n"
 
 typedef struct case_run {

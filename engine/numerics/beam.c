@@ -710,8 +710,7 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->graded = disc->knots == FZ_KNOTS_GRADED;
   bm->notch = sh->notch;
   bm->notch_nu = sh->nu;
-  if (bm->notch &&
-      notch_cuts(bm, breaks, nbreaks, singular, nsingular) < 0) {
+  if (bm->notch && notch_cuts(bm, breaks, nbreaks, singular, nsingular) < 0) {
     fz_beam_clear(bm);
     return fz_error_set(err, -1, "out of memory");
   }

@@ -630,8 +630,8 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
  * neck (a leaf, a filleted leaf), a quarter of its length. Fitted to our
  * 3-D FE (C3D20, tests/bench/fe, RESULTS.md "Issue 19"): circular notches
  * t/R = 0.04 .. 0.4 within 0.2 % and a leaf within 0.6 %, depths 0.3 to
- * 100 mm; an elliptical notch, not fitted, within 0.4 %. One factor for the hinge,
- * from its most compliant beam (the largest int ds / (f t^3)). */
+ * 100 mm; an elliptical notch, not fitted, within 0.4 %. One factor for the
+ * hinge, from its most compliant beam (the largest int ds / (f t^3)). */
 static double section_phi(const fz_model *m, double depth, double *ell) {
   enum { N = 400 };
   double worst = -1.0, phi = 0.0;

@@ -479,8 +479,8 @@ int fz_model_body_outline(const fz_model *m, const double *q, int body,
       const fz_beam *bm = &m->beams[cn->s1.spline];
       if (bm->law_len > 0.0) {
         const int start = cn->s1.u < 0.5;
-        const double e = start ? bm->law_off
-                               : bm->L - bm->law_off - bm->law_len;
+        const double e =
+            start ? bm->law_off : bm->L - bm->law_off - bm->law_len;
         double x[2], tg[2];
         fz_beam_exact_point(bm, start ? 0.0 : 1.0, x, tg);
         r[0] += (start ? e : -e) * tg[0];

@@ -63,7 +63,8 @@ static int run(const char *hinge, const char *model, double *k0, double *t30,
            "reference_point]}\n"
            "%s%s%s",
            hinge, nu, quick ? "1e-9" : "1e-10", quick ? "1" : "30",
-           quick ? "1" : "30", *model ? "    model: " : "", model, *model ? "\n" : "");
+           quick ? "1" : "30", *model ? "    model: " : "", model,
+           *model ? "\n" : "");
   case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
   ok = r.ok && r.res.nsamples == 2;
   if (ok) {
@@ -84,9 +85,8 @@ static void paper_model(void) {
     double kp, tp;
     const int rc =
         run(hinges[i], "", &k1, &t1, z1) |
-        run(hinges[i],
-            "{notch: elasticity, junctions: elastic, section: auto}", &k2,
-            &t2, z2) |
+        run(hinges[i], "{notch: elasticity, junctions: elastic, section: auto}",
+            &k2, &t2, z2) |
         run(hinges[i], "{notch: beam, junctions: rigid, section: plane_stress}",
             &kp, &tp, NULL);
     tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] &&
@@ -109,7 +109,8 @@ static void leaf_junctions(void) {
     char hinge[128];
     snprintf(hinge, sizeof hinge,
              "{plugin: leaf, params: {gap: %g, thickness: %.17g}}", L, t);
-    if (run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}", &k0, &t30, NULL) < 0) {
+    if (run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}",
+            &k0, &t30, NULL) < 0) {
       ok = 0;
       continue;
     }
@@ -152,8 +153,10 @@ static void leaf_fe(void) {
     int rc;
     snprintf(hinge, sizeof hinge,
              "{plugin: leaf, params: {gap: %g, thickness: 1}}", fe[i].L);
-    rc = run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}", &k0, &t30, NULL) |
-         run(hinge, "{notch: beam, junctions: rigid, section: plane_stress}", &kr, &tr, NULL);
+    rc = run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}",
+             &k0, &t30, NULL) |
+         run(hinge, "{notch: beam, junctions: rigid, section: plane_stress}",
+             &kr, &tr, NULL);
     tap_ok(rc == 0 && fabs(k0 / fe[i].k_fe - 1) < 0.01,
            "leaf t/L = %g one piece with its bodies: elastic junctions %.6g "
            "N mm/rad, plane-stress FE %.6g (%+.2f %%); rigid clamps %+.1f %% "
@@ -165,9 +168,12 @@ static void leaf_fe(void) {
 
 static void notch_junctions(void) {
   double kr, tr, ke, te;
-  const int rc =
-      run("{plugin: circular}", "{notch: beam, junctions: rigid, section: plane_stress}", &kr, &tr, NULL) |
-      run("{plugin: circular}", "{notch: beam, junctions: elastic, section: plane_stress}", &ke, &te, NULL);
+  const int rc = run("{plugin: circular}",
+                     "{notch: beam, junctions: rigid, section: plane_stress}",
+                     &kr, &tr, NULL) |
+                 run("{plugin: circular}",
+                     "{notch: beam, junctions: elastic, section: plane_stress}",
+                     &ke, &te, NULL);
   /* Its ends are the 102 mm blank: 0.42 x 102 mm more of it is little
    * next to the 2 mm neck (compliance 2 x 43 / 102^3 against the neck's
    * integral, 5e-5). */
@@ -179,9 +185,12 @@ static void notch_junctions(void) {
 
 static void plane_strain(void) {
   double k1, t1, k2, t2;
-  const int rc =
-      run("{plugin: solid-cross}", "{notch: beam, junctions: rigid, section: plane_stress}", &k1, &t1, NULL) |
-      run("{plugin: solid-cross}", "{notch: beam, junctions: rigid, section: plane_strain}", &k2, &t2, NULL);
+  const int rc = run("{plugin: solid-cross}",
+                     "{notch: beam, junctions: rigid, section: plane_stress}",
+                     &k1, &t1, NULL) |
+                 run("{plugin: solid-cross}",
+                     "{notch: beam, junctions: rigid, section: plane_strain}",
+                     &k2, &t2, NULL);
   tap_ok(rc == 0 && fabs(k2 / k1 * (1 - 0.3 * 0.3) - 1) < 1e-12 &&
              fabs(t2 / t1 * (1 - 0.3 * 0.3) - 1) < 1e-12,
          "solid-cross: plane strain is E / (1 - nu^2) for E (k(0) %.10g "
@@ -194,12 +203,14 @@ static void plane_strain(void) {
 static double circular_ratio(double t, const char *section) {
   char hinge[128], model[128];
   double kb, ke, tq;
-  snprintf(hinge, sizeof hinge, "{plugin: circular, params: {gap: 20, tmin: %g}}",
-           t);
-  snprintf(model, sizeof model, "{notch: beam, junctions: rigid, section: %s}", section);
+  snprintf(hinge, sizeof hinge,
+           "{plugin: circular, params: {gap: 20, tmin: %g}}", t);
+  snprintf(model, sizeof model, "{notch: beam, junctions: rigid, section: %s}",
+           section);
   if (run(hinge, model, &kb, &tq, NULL) < 0)
     return NAN;
-  snprintf(model, sizeof model, "{notch: elasticity, junctions: rigid, section: %s}", section);
+  snprintf(model, sizeof model,
+           "{notch: elasticity, junctions: rigid, section: %s}", section);
   if (run(hinge, model, &ke, &tq, NULL) < 0)
     return NAN;
   return ke / kb;
@@ -214,7 +225,8 @@ static void notch_asymptote(void) {
   for (int i = 0; i < 3; ++i) {
     const double r = circular_ratio(10 * tr[i], "plane_stress");
     dev[i] = (1 / r - 1) / (0.4 * tr[i]) - 1;
-    tap_ok(isfinite(r) && fabs(dev[i]) < 0.05 && (i == 0 || fabs(dev[i]) < fabs(dev[i - 1])),
+    tap_ok(isfinite(r) && fabs(dev[i]) < 0.05 &&
+               (i == 0 || fabs(dev[i]) < fabs(dev[i - 1])),
            "circular t/R = %g: notch elasticity adds %.5g of compliance, "
            "0.4 t/R to %+.2f %% (tending to it)",
            tr[i], 1 / r - 1, 100 * dev[i]);
@@ -245,8 +257,9 @@ static void notch_monotonic(void) {
     prev_step = step;
     prev = r;
   }
-  tap_ok(ok, "circular t/R = 0.04 .. 1: the corrected stiffness falls "
-             "steadily with t/R (%.4f of the beam model's at 1)",
+  tap_ok(ok,
+         "circular t/R = 0.04 .. 1: the corrected stiffness falls "
+         "steadily with t/R (%.4f of the beam model's at 1)",
          prev);
 }
 
@@ -255,11 +268,13 @@ static void notch_plane_strain(void) {
    * correction, so k equals plane stress at nu' times 1 / (1 - nu^2). */
   double k1, k2, tq;
   const char *hinge = "{plugin: circular, params: {gap: 20, tmin: 4}}";
-  int rc = run(hinge, "{notch: elasticity, junctions: rigid, section: plane_strain}", &k1, &tq,
-               NULL);
+  int rc =
+      run(hinge, "{notch: elasticity, junctions: rigid, section: plane_strain}",
+          &k1, &tq, NULL);
   nu = 0.3 / 0.7;
-  rc |= run(hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", &k2, &tq,
-            NULL);
+  rc |=
+      run(hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}",
+          &k2, &tq, NULL);
   nu = 0.3;
   tap_ok(rc == 0 && fabs(k1 * (1 - 0.09) / k2 - 1) < 1e-11,
          "circular t/R = 0.4, plane strain: the correction takes nu / (1 - "
@@ -289,8 +304,13 @@ static void notch_fe(void) {
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     double kb, ke, tq;
-    const int rc = run(fe[i].hinge, "{notch: beam, junctions: rigid, section: plane_stress}", &kb, &tq, NULL) |
-                   run(fe[i].hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke, &tq, NULL);
+    const int rc =
+        run(fe[i].hinge,
+            "{notch: beam, junctions: rigid, section: plane_stress}", &kb, &tq,
+            NULL) |
+        run(fe[i].hinge,
+            "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke,
+            &tq, NULL);
     tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
            "%s: notch elasticity %.6g N mm/rad, plane-stress FE %.6g (%+.2f "
            "%%); the beam model %+.2f %%",
@@ -330,21 +350,27 @@ static void notch_kt(void) {
     const char *hinge;
     double t, kt_fe, tol_lo, tol_hi;
   } fe[] = {
-      {"{plugin: circular, params: {gap: 20, tmin: 0.4}}", 0.4, 1.007973,
-       5e-4, 5e-4},
+      {"{plugin: circular, params: {gap: 20, tmin: 0.4}}", 0.4, 1.007973, 5e-4,
+       5e-4},
       {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2, 1.039182, 5e-4,
        5e-4},
       {"{plugin: circular, params: {gap: 20, tmin: 10}}", 10, 1.183584, 5e-4,
        5e-4},
       {"{plugin: elliptical, params: {gap: 20, tmin: 1.5, ratio: 2}}", 1.5,
        1.058182, 5e-4, 5e-4},
-      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
-       1, 1.031063, 0, 0.02},
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}", 1,
+       1.031063, 0, 0.02},
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
-    const double kb = kt_of(fe[i].hinge, "{notch: beam, junctions: rigid, section: plane_stress}", fe[i].t),
-                 ke = kt_of(fe[i].hinge, "{notch: elasticity, junctions: rigid, section: plane_stress}", fe[i].t),
-                 rel = ke / fe[i].kt_fe - 1;
+    const double
+        kb = kt_of(fe[i].hinge,
+                   "{notch: beam, junctions: rigid, section: plane_stress}",
+                   fe[i].t),
+        ke = kt_of(
+            fe[i].hinge,
+            "{notch: elasticity, junctions: rigid, section: plane_stress}",
+            fe[i].t),
+        rel = ke / fe[i].kt_fe - 1;
     tap_ok(fabs(kb - 1) < 1e-8 && rel >= -fe[i].tol_lo && rel <= fe[i].tol_hi,
            "%s: stress over 6M/(d t^2) %.6f, FE's Kt %.6f (%+.2f %%); the beam "
            "model's %.9f",
@@ -410,8 +436,9 @@ static void section_auto(void) {
         ok = 0;
       prev = r;
     }
-    tap_ok(ok, "section auto: k / depth rises monotonically with the depth "
-               "(%.6g N mm/rad per mm at 1.6 m)",
+    tap_ok(ok,
+           "section auto: k / depth rises monotonically with the depth "
+           "(%.6g N mm/rad per mm at 1.6 m)",
            prev);
   }
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {

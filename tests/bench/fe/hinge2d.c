@@ -270,11 +270,11 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
       const int b0 = 2 * l * nn, bm = (2 * l + 1) * nn, b1 = (2 * l + 2) * nn;
       int v[20];
       for (int k = 0; k < 4; ++k) {
-        v[k] = b0 + m->n[q[k]].id + 1;            /* bottom corners */
-        v[4 + k] = b1 + m->n[q[k]].id + 1;        /* top corners */
-        v[8 + k] = b0 + m->n[q[4 + k]].id + 1;    /* bottom mid-sides */
-        v[12 + k] = b1 + m->n[q[4 + k]].id + 1;   /* top mid-sides */
-        v[16 + k] = bm + m->n[q[k]].id + 1;       /* vertical mid-edges */
+        v[k] = b0 + m->n[q[k]].id + 1;          /* bottom corners */
+        v[4 + k] = b1 + m->n[q[k]].id + 1;      /* top corners */
+        v[8 + k] = b0 + m->n[q[4 + k]].id + 1;  /* bottom mid-sides */
+        v[12 + k] = b1 + m->n[q[4 + k]].id + 1; /* top mid-sides */
+        v[16 + k] = bm + m->n[q[k]].id + 1;     /* vertical mid-edges */
       }
       fprintf(f, "%d", l * m->ne + e + 1);
       for (int k = 0; k < 20; ++k)
@@ -301,16 +301,18 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
     if (m->n[i].id == i && fabs(m->n[i].x - xl) >= tol &&
         fabs(m->n[i].x - xr) >= tol)
       fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
-  fprintf(f, "\n*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
-             "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
-             "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
-             "*BOUNDARY\nFIX, 1, 3, 0.\nZSYM, 3, 3, 0.\n%d, 3, 3, 0.\n"
-             "%d, 1, 2, 0.\n",
+  fprintf(f,
+          "\n*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
+          "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
+          "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
+          "*BOUNDARY\nFIX, 1, 3, 0.\nZSYM, 3, 3, 0.\n%d, 3, 3, 0.\n"
+          "%d, 1, 2, 0.\n",
           E_MOD, nu, levels * nn + 1, levels * nn + 2, levels * nn + 1,
           levels * nn + 2);
   if (big > 0.0) /* finite strain, body 2 turned by big in ten increments */
-    fprintf(f, "*STEP, NLGEOM, INC=200\n*STATIC\n0.1, 1., 1e-5, 0.1\n"
-               "*BOUNDARY\n%d, 3, 3, %.17g\n",
+    fprintf(f,
+            "*STEP, NLGEOM, INC=200\n*STATIC\n0.1, 1., 1e-5, 0.1\n"
+            "*BOUNDARY\n%d, 3, 3, %.17g\n",
             levels * nn + 2, big);
   else
     fprintf(f, "%d, 3, 3, %.17g\n*STEP\n*STATIC\n", levels * nn + 2, THETA);
@@ -395,8 +397,8 @@ int main(int argc, char **argv) {
   const char *ccx = getenv("CCX") ? getenv("CCX") : "ccx";
   const char *dir = getenv("HINGE2D_DIR") ? getenv("HINGE2D_DIR") : ".";
   /* 3-D of this depth (mm) instead of plane stress; or plane strain */
-  const double depth = getenv("HINGE2D_DEPTH") ? atof(getenv("HINGE2D_DEPTH"))
-                                               : 0.0;
+  const double depth =
+      getenv("HINGE2D_DEPTH") ? atof(getenv("HINGE2D_DEPTH")) : 0.0;
   const int strain = getenv("HINGE2D_SECTION") &&
                      strcmp(getenv("HINGE2D_SECTION"), "strain") == 0;
   /* HINGE2D_THETA_DEG (3-D only): turn body 2 by so much with NLGEOM and
@@ -506,10 +508,10 @@ int main(int argc, char **argv) {
       /* Paros and Weisbord's full formula, the same integral in closed
        * form: a check of the quadrature. */
       const double be = g.t / (2 * g.R), gg = 2 * be + be * be;
-      const double c = 1.5 / (g.R * g.R) / gg *
-                       ((3 + 4 * be + 2 * be * be) / ((1 + be) * gg) +
-                        6 * (1 + be) / pow(gg, 1.5) *
-                            atan(sqrt((2 + be) / be)));
+      const double c =
+          1.5 / (g.R * g.R) / gg *
+          ((3 + 4 * be + 2 * be * be) / ((1 + be) * gg) +
+           6 * (1 + be) / pow(gg, 1.5) * atan(sqrt((2 + be) / be)));
       if (fabs(E_MOD / c / k_beam - 1) > 1e-9)
         fprintf(stderr, "hinge2d: quadrature %.12g, Paros-Weisbord %.12g\n",
                 k_beam, E_MOD / c);
@@ -548,8 +550,8 @@ int main(int argc, char **argv) {
       int nyb = 0;
       {
         double up[2000];
-        int nu_ = stations(0.5 * g.t, 0.5 * Hb, g.t / ny, 1.25, Hb / 8, up,
-                           2000);
+        int nu_ =
+            stations(0.5 * g.t, 0.5 * Hb, g.t / ny, 1.25, Hb / 8, up, 2000);
         /* rows: -Hb/2 .. -t/2 (mirrored), the leaf's, t/2 .. Hb/2 */
         for (int j = 2 * nu_; j > 0; --j)
           yb[nyb++] = -up[j];
@@ -593,56 +595,57 @@ int main(int argc, char **argv) {
   if (depth > 0.0)
     write_deck_3d(f, &m, &g, xl, xr, nu, depth, nz > 64 ? 64 : nz, big);
   else {
-  fprintf(f, "*NODE\n");
-  {
-    /* only the merged representatives, each once */
-    for (int i = 0; i < m.nn; ++i)
-      if (m.n[i].id == i)
-        fprintf(f, "%d, %.15g, %.15g\n", i + 1, X0 + m.n[i].x, Y0 + m.n[i].y);
-    fprintf(f, "%d, %.15g, %.15g\n", m.nn + 1, X0 + xr, Y0); /* REF */
-    fprintf(f, "%d, %.15g, %.15g\n", m.nn + 2, X0 + xr, Y0); /* ROT */
-  }
-  fprintf(f, "*ELEMENT, TYPE=CPE8, ELSET=EALL\n");
-  for (int e = 0; e < m.ne; ++e) {
-    fprintf(f, "%d", e + 1);
-    for (int k = 0; k < 8; ++k)
-      fprintf(f, ", %d", m.n[m.el[e][k]].id + 1);
-    fputc('\n', f);
-  }
-  {
-    const double tol = 1e-7 * (g.R + g.L + g.t);
-    int c = 0;
-    fprintf(f, "*NSET, NSET=FIX\n");
-    for (int i = 0; i < m.nn; ++i)
-      if (m.n[i].id == i && fabs(m.n[i].x - xl) < tol)
-        fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
-    fprintf(f, "\n*NSET, NSET=TIE\n");
-    c = 0;
-    for (int i = 0; i < m.nn; ++i)
-      if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
-        fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
-    fputc('\n', f);
-    if (g.kind != K_LEAF && g.kind != K_CROSS) { /* the upper surface, Kt */
-      fprintf(f, "*NSET, NSET=SURF\n");
-      c = 0;
+    fprintf(f, "*NODE\n");
+    {
+      /* only the merged representatives, each once */
       for (int i = 0; i < m.nn; ++i)
-        if (m.n[i].id == i && on_surface(&g, m.n[i].x, m.n[i].y, tol))
-          fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+        if (m.n[i].id == i)
+          fprintf(f, "%d, %.15g, %.15g\n", i + 1, X0 + m.n[i].x, Y0 + m.n[i].y);
+      fprintf(f, "%d, %.15g, %.15g\n", m.nn + 1, X0 + xr, Y0); /* REF */
+      fprintf(f, "%d, %.15g, %.15g\n", m.nn + 2, X0 + xr, Y0); /* ROT */
+    }
+    fprintf(f, "*ELEMENT, TYPE=CPE8, ELSET=EALL\n");
+    for (int e = 0; e < m.ne; ++e) {
+      fprintf(f, "%d", e + 1);
+      for (int k = 0; k < 8; ++k)
+        fprintf(f, ", %d", m.n[m.el[e][k]].id + 1);
       fputc('\n', f);
     }
-  }
-  fprintf(f,
-          "*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
-          "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n1.\n"
-          "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
-          "*BOUNDARY\nFIX, 1, 2, 0.\n%d, 3, 3, 0.\n%d, 1, 2, 0.\n"
-          "%d, 3, 3, %.17g\n"
-          "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n%s*END STEP\n",
-          strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
-          strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1,
-          m.nn + 2, m.nn + 2, THETA,
-          g.kind != K_LEAF && g.kind != K_CROSS ? "*NODE PRINT, NSET=SURF\nU\n"
-                                                : "");
+    {
+      const double tol = 1e-7 * (g.R + g.L + g.t);
+      int c = 0;
+      fprintf(f, "*NSET, NSET=FIX\n");
+      for (int i = 0; i < m.nn; ++i)
+        if (m.n[i].id == i && fabs(m.n[i].x - xl) < tol)
+          fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+      fprintf(f, "\n*NSET, NSET=TIE\n");
+      c = 0;
+      for (int i = 0; i < m.nn; ++i)
+        if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
+          fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+      fputc('\n', f);
+      if (g.kind != K_LEAF && g.kind != K_CROSS) { /* the upper surface, Kt */
+        fprintf(f, "*NSET, NSET=SURF\n");
+        c = 0;
+        for (int i = 0; i < m.nn; ++i)
+          if (m.n[i].id == i && on_surface(&g, m.n[i].x, m.n[i].y, tol))
+            fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+        fputc('\n', f);
+      }
+    }
+    fprintf(f,
+            "*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
+            "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n1.\n"
+            "*RIGID BODY, NSET=TIE, REF NODE=%d, ROT NODE=%d\n"
+            "*BOUNDARY\nFIX, 1, 2, 0.\n%d, 3, 3, 0.\n%d, 1, 2, 0.\n"
+            "%d, 3, 3, %.17g\n"
+            "*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n%s*END STEP\n",
+            strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
+            strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2,
+            m.nn + 2, THETA,
+            g.kind != K_LEAF && g.kind != K_CROSS
+                ? "*NODE PRINT, NSET=SURF\nU\n"
+                : "");
   }
   fclose(f);
 
@@ -711,8 +714,8 @@ int main(int argc, char **argv) {
       }
       printf("%s %s %s refine %d nu %g elements %d k_fe %.10g k_beam %.10g "
              "rel %+.6f",
-             kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne,
-             k_fe, k_beam, k_fe / k_beam - 1.0);
+             kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne, k_fe,
+             k_beam, k_fe / k_beam - 1.0);
       if (depth > 0.0)
         printf(" depth %g", depth);
       else if (strain)
