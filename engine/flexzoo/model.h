@@ -33,13 +33,17 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
                        const fz_material *mat, double depth,
                        const fz_discretization *disc, fz_error *err);
 /**
- * The same with the model options @p opt (NULL: the paper's model, rigid
- * junctions, plane stress). With elastic junctions every beam end clamped
- * to a body is lengthened into the body by FZ_ROOT_LENGTH times its
- * thickness there (constant thickness, along its reference line): the
- * root compliance of a strip built into a body of its material. The beam's
- * reference arc length s0 then starts inside body 1's side. Plane strain
- * takes E / (1 - nu^2) for E.
+ * The same with the model options @p opt (NULL, and fz_model_new: the
+ * paper's beam model, notch beam, rigid junctions, plane stress; a
+ * scenario's default is the real part's, fz_case_defaults). With elastic
+ * junctions every beam end clamped to a body is lengthened into the body
+ * by FZ_ROOT_LENGTH times its thickness there (constant thickness, along
+ * its reference line): the root compliance of a strip built into a body of
+ * its material. The beam's reference arc length s0 then starts inside body
+ * 1's side. Notch elasticity divides EI by fz_notch_factor and gives the
+ * stress its concentration (fz_notch_kt). Plane strain takes E / (1 -
+ * nu^2) for E; auto E / (1 - nu^2 phi), phi from the depth over the
+ * compliant length (model.c, section_phi).
  */
 fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
                             const fz_material *mat, double depth,
