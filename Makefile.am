@@ -283,6 +283,8 @@ TESTS += tests/exact/t-zoo
 # The model against the one-piece hinge (issue 19): elastic junctions and
 # plane strain, leaves against a stored table of our 2-D FE.
 check_PROGRAMS += tests/exact/t-fidelity
+tests_exact_t_fidelity_SOURCES = tests/exact/t-fidelity.c tests/exact.c \
+  tests/exact.h
 tests_exact_t_fidelity_LDADD = $(TEST_LDADD)
 TESTS += tests/exact/t-fidelity
 # Load-controlled paths: the end-loaded cantilever, buckling.

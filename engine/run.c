@@ -323,49 +323,29 @@ static int on_point(const fz_path_point *pt, void *ctx) {
  * validated up to FZ_NOTCH_VALIDATED (RESULTS.md "Issue 19"). */
 static void check_slender(fz_run_result *res, const fz_model *m,
                           const fz_model_options *opt) {
-  enum { N = 400 };
   const int corrected = opt->notch == FZ_NOTCH_ELASTICITY;
   const double limit = corrected ? FZ_NOTCH_VALIDATED : 0.13;
   for (int i = 0; i < fz_model_spline_count(m); ++i) {
-    const double L = fz_model_spline_length(m, i);
-    double tmax = 0.0, tmin = HUGE_VAL, at_max = 0.0, at_min = 0.0;
-    int kmin = 0;
-    for (int k = 0; k <= N; ++k) {
-      const double s0 = L * k / N, t = fz_model_spline_thickness(m, i, s0);
-      if (t > tmax) {
-        tmax = t;
-        at_max = s0;
-      }
-      if (t < tmin) {
-        tmin = t;
-        at_min = s0;
-        kmin = k;
-      }
-    }
-    if (tmax > 1.05 * tmin && kmin > 0 && kmin < N) {
-      /* A neck inside the beam: its root radius from the profile's second
-       * difference (exact for a parabola, O(h^2) otherwise). */
-      const double h = 1e-3 * L;
-      const double d2 =
-          (fz_model_spline_thickness(m, i, at_min + h) - 2.0 * tmin +
-           fz_model_spline_thickness(m, i, at_min - h)) /
-          (h * h);
-      const double rho = d2 > 0.0 ? 2.0 / d2 : HUGE_VAL;
-      if (tmin > limit * rho)
+    fz_spline_neck nk;
+    fz_model_spline_neck(m, i, &nk);
+    if (nk.rho < HUGE_VAL) {
+      if (nk.tmin > limit * nk.rho)
         warn(res, "slender",
              "spline %s has a neck %.3g mm thick at s0 = %.4g mm with a "
              "profile root radius of %.4g mm: t/rho = %.3g is beyond the %g "
              "%s",
-             fz_model_spline_label(m, i), tmin, at_min, rho, tmin / rho, limit,
+             fz_model_spline_label(m, i), nk.tmin, nk.s_min, nk.rho,
+             nk.tmin / nk.rho, limit,
              corrected ? "up to which model.notch: elasticity was validated "
                          "against 2-D elasticity (within 1 %)"
                        : "where the beam model's stiffness errs by 5 % "
                          "(model.notch: elasticity corrects it)");
-    } else if (tmax > 0.1 * L) {
+    } else if (nk.tmax > 0.1 * nk.length) {
       warn(res, "slender",
            "spline %s is %.3g mm thick at s0 = %.4g mm over %.4g mm of length: "
            "t/L = %.3g is beyond the 0.1 of slender-beam theory",
-           fz_model_spline_label(m, i), tmax, at_max, L, tmax / L);
+           fz_model_spline_label(m, i), nk.tmax, nk.s_max, nk.length,
+           nk.tmax / nk.length);
     }
   }
 }

@@ -429,8 +429,9 @@ int fz_verify(const fz_registry *reg, const fz_plugin_entry *e,
   fz_case_defaults(&v.base);
   /* The plugin's beams against beam theory: the paper's model, whatever
    * the scenario default. */
-  v.base.model = (fz_model_options){FZ_JUNCTIONS_RIGID, FZ_SECTION_PLANE_STRESS,
-                                    FZ_NOTCH_BEAM};
+  v.base.model = (fz_model_options){.junctions = FZ_JUNCTIONS_RIGID,
+                                    .section = FZ_SECTION_PLANE_STRESS,
+                                    .notch = FZ_NOTCH_BEAM};
   snprintf(v.base.name, sizeof v.base.name, "verify");
   snprintf(v.base.plugin, sizeof v.base.plugin, "%s", t->name);
   for (size_t i = 0; i < t->nparams && i < FZ_MAX_PARAMS; ++i) {

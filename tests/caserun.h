@@ -16,11 +16,9 @@
  * exact solutions, and a scenario's default is the real part's model
  * (DESIGN.md 6.5). Goes right after "flexzoo: 1\n" in a scenario without
  * a defaults mapping of its own. */
-#define PAPER_DEFAULTS                                                         \
-  "defaults:\n  model: {notch: beam, junctions: rigid, section: "              \
-  "plane_stress}\n"
-#define PAPER_MODEL_KEY                                                        \
-  "  model: {notch: beam, junctions: rigid, section: plane_stress}\n"
+#define PAPER_MODEL "{notch: beam, junctions: rigid, section: plane_stress}"
+#define PAPER_MODEL_KEY "  model: " PAPER_MODEL "\n"
+#define PAPER_DEFAULTS "defaults:\n" PAPER_MODEL_KEY
 
 typedef struct case_run {
   fz_scenario *sc;

@@ -107,7 +107,8 @@ int fz_exact_run_errors(const fz_run_result *res, const fz_case *c,
   double tmax = 0.0;
   *et = *ez = NAN;
   if (!res->nsamples ||
-      !(m = fz_model_new(type, res->params, &c->material, c->depth, &d, &err)))
+      !(m = fz_model_new_opts(type, res->params, &c->material, c->depth, &d,
+                              &c->model, &err)))
     return -1;
   fz_exact_init(&ex, m, 0, A);
   *et = *ez = 0.0;

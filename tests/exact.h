@@ -31,7 +31,8 @@ void fz_exact_tip(const fz_exact *e, double theta, double z[2], double dz[2],
 
 /* The largest errors over the rows of @p res (a run of case @p c of the
  * single-beam hinge @p type, with the torque and reference_point
- * quantities, its beam from A along +x) against the exact solution: the
+ * quantities, its beam from A along +x) against the exact solution of the
+ * case's own model (c->model: the notch correction's EI too): the
  * torque relative to the exact torque's largest magnitude on the path, the
  * body-2 point relative to @p length (mm). NaN when a row is not finite;
  * -1 when there are no rows. */

@@ -65,8 +65,23 @@ int fz_model_spline_ncontrol(const fz_model *m, int i);
 double fz_model_spline_length(const fz_model *m, int i);
 /** Thickness law of spline @p i at reference arc length s0, mm. */
 double fz_model_spline_thickness(const fz_model *m, int i, double s0);
-/** Bending stiffness E·depth·t³/12 at s0, N·mm². */
+/** The model's bending stiffness at s0, N·mm²: E·depth·t³/12, over the
+ * notch correction F with model.notch: elasticity (fz_notch_factor). */
 double fz_model_spline_EI(const fz_model *m, int i, double s0);
+
+/** Where spline @p i's thickness law is thinnest and thickest, over the
+ * law's own extent (fz_model_spline_law_range), sampled at 401 points. */
+typedef struct fz_spline_neck {
+  double tmin, s_min; /**< the thinnest section, mm, and its s0, mm */
+  double tmax, s_max; /**< the thickest, mm, and its s0, mm */
+  double length;      /**< the law's length, mm */
+  /** The profile's root radius 2 / t'' at a neck inside the law (t varies
+   * by more than 5 %; the second difference, exact for a parabola), mm;
+   * HUGE_VAL without one. */
+  double rho;
+  double flex; /**< int ds / t^3 over the law, mm^-2 (trapezoids) */
+} fz_spline_neck;
+void fz_model_spline_neck(const fz_model *m, int i, fz_spline_neck *out);
 
 /** The reference (stress-free) configuration, q of length ndof. */
 void fz_model_reference_state(const fz_model *m, double *q);

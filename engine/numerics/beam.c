@@ -132,27 +132,39 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
              : 1.0;
 }
 
-void fz_beam_set_notch_nu(fz_beam *bm, double nu) {
-  if (!bm->notch)
-    return;
-  bm->notch_nu = nu;
-  for (int k = 0; k < bm->ngauss; ++k) {
-    fz_gauss_point *g = &bm->gp[k];
-    const double t = fz_beam_thickness(bm, g->s0);
-    if (g->EI != 0.0)
-      g->EI = bm->E * bm->depth * t * t * t /
-              (12.0 * fz_beam_notch_factor(bm, g->s0));
-  }
-}
-
 double fz_notch_kt(double h, double dh, double d2h) {
   const double K = h * d2h / (1.0 + dh * dh);
   return 1.0 + 0.4 * K / (1.0 + FZ_NOTCH_KT_SAT * fabs(K));
 }
 
-double fz_beam_stress_factor(const fz_beam *bm, double s0) {
+void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
   double g[3];
-  return notch_geometry(bm, s0, g) ? fz_notch_kt(g[0], g[1], g[2]) : 1.0;
+  if (notch_geometry(bm, s0, g)) {
+    *F = fz_notch_factor(g[0], g[1], g[2], bm->notch_nu);
+    *kt = fz_notch_kt(g[0], g[1], g[2]);
+  } else {
+    *F = *kt = 1.0;
+  }
+}
+
+/* E d t^3 / (12 F) at s0: the section's bending stiffness (in the beam's
+ * units). */
+static double bending_stiffness(const fz_beam *bm, double s0) {
+  const double t = fz_beam_thickness(bm, s0);
+  return bm->E * bm->depth * t * t * t /
+         (12.0 * fz_beam_notch_factor(bm, s0));
+}
+
+void fz_beam_set_notch_nu(fz_beam *bm, double nu) {
+  if (!bm->notch)
+    return;
+  bm->notch_nu = nu;
+  for (int k = 0; k < bm->ngauss; ++k)
+    if (!bm->gp[k].membrane_only)
+      bm->gp[k].EI = bending_stiffness(bm, bm->gp[k].s0);
+  for (int k = 0; k < bm->nsamples; ++k)
+    fz_beam_notch_at(bm, bm->samples[k].s0, &bm->samples[k].F,
+                     &bm->samples[k].kt);
 }
 
 /* Reference fraction sigma(u) = sum N_i(u) xi_i and its derivative. */
@@ -323,6 +335,7 @@ static int build_samples(fz_beam *bm) {
           reference_metric(bm, k - p, d, 0, &sm->J0, &k0);
         }
         sm->t = fz_beam_thickness(bm, sm->s0);
+        fz_beam_notch_at(bm, sm->s0, &sm->F, &sm->kt);
         sm->first = k - p;
         sm->left = end;
         ++count;
@@ -840,9 +853,7 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
           t = fz_beam_thickness(bm, g->s0);
           /* With a membrane rule, each point carries one of the terms. */
           g->EA = (qm && rule == 0) ? 0.0 : E * depth * t;
-          g->EI = rule == 1 ? 0.0
-                            : E * depth * t * t * t /
-                                  (12.0 * fz_beam_notch_factor(bm, g->s0));
+          g->EI = rule == 1 ? 0.0 : bending_stiffness(bm, g->s0);
         }
       }
     }

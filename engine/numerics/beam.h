@@ -65,6 +65,7 @@ typedef struct fz_beam {
 /** A sample point of the strain search. */
 typedef struct fz_beam_sample {
   double u, s0, J0, t; /* parameter, reference arc length, |p0'|, thickness */
+  double F, kt;        /* the notch factors there (fz_beam_notch_at) */
   int first;           /* first control point of the span */
   int left;            /* 1: the left-sided value at a break (or the end) */
 } fz_beam_sample;
@@ -149,8 +150,10 @@ double fz_notch_kt(double h, double dh, double d2h);
  * correction's Poisson's ratio @p nu (section: auto); no-op when off. */
 void fz_beam_set_notch_nu(fz_beam *bm, double nu);
 
-/** fz_notch_kt of the law at s0 (mm); 1 when the notch model is off. */
-double fz_beam_stress_factor(const fz_beam *bm, double s0);
+/** Both notch factors of the law at s0 (mm), from one evaluation of its
+ * geometry: @p F (fz_notch_factor) and @p kt (fz_notch_kt); 1 and 1 when
+ * the notch model is off. */
+void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt);
 
 /** The reference arc-length fraction sigma(u) in [0, 1] of parameter u. */
 double fz_beam_fraction(const fz_beam *bm, double u);

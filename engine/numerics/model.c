@@ -632,42 +632,20 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
  * t/R = 0.04 .. 0.4 within 0.2 % and a leaf within 0.6 %, depths 0.3 to
  * 100 mm; an elliptical notch, not fitted, within 0.4 %. One factor for the
  * hinge, from its most compliant beam (the largest int ds / (f t^3)). */
-static double section_phi(const fz_model *m, double depth, double *ell) {
-  enum { N = 400 };
+static double section_phi(const fz_model *m, double depth) {
   double worst = -1.0, phi = 0.0;
-  *ell = NAN;
   for (int i = 0; i < m->nsplines; ++i) {
     const fz_beam *bm = &m->beams[i];
-    const double lo = bm->law_len > 0.0 ? bm->law_off : 0.0,
-                 len = bm->law_len > 0.0 ? bm->law_len : bm->L;
-    double tmin = HUGE_VAL, tmax = 0.0, at = 0.0, compliance = 0.0, l, x;
-    int kmin = 0;
-    for (int k = 0; k <= N; ++k) {
-      const double s0 = lo + len * k / N, t = fz_beam_thickness(bm, s0);
-      compliance += (k == 0 || k == N ? 0.5 : 1.0) / (t * t * t);
-      if (t < tmin) {
-        tmin = t;
-        at = s0;
-        kmin = k;
-      }
-      tmax = fmax(tmax, t);
-    }
-    compliance /= bm->depth;
-    if (!(compliance > worst))
+    fz_spline_neck nk;
+    double l, x;
+    fz_model_spline_neck(m, i, &nk);
+    if (!(nk.flex / bm->depth > worst))
       continue;
-    worst = compliance;
-    l = 0.25 * len;
-    if (tmax > 1.05 * tmin && kmin > 0 && kmin < N) {
-      const double h = 1e-3 * len,
-                   d2 = (fz_beam_thickness(bm, at + h) - 2.0 * tmin +
-                         fz_beam_thickness(bm, at - h)) /
-                        (h * h);
-      if (d2 > 0.0)
-        l = pow(2.0 / d2, 0.4) * pow(tmin, 0.6);
-    }
+    worst = nk.flex / bm->depth;
+    l = nk.rho < HUGE_VAL ? pow(nk.rho, 0.4) * pow(nk.tmin, 0.6)
+                          : 0.25 * nk.length;
     x = depth * bm->depth / l;
     phi = x * x * x / (x * x * x + FZ_SECTION_A * x * x + FZ_SECTION_B);
-    *ell = l;
   }
   return phi;
 }
@@ -763,10 +741,8 @@ fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
   if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
     /* The modulus E / (1 - nu^2 phi), and the in-plane nu of the notch
      * correction between nu and nu / (1 - nu) alike. */
-    double ell;
-    const double phi = section_phi(m, depth, &ell);
+    const double phi = section_phi(m, depth);
     m->stiff /= 1.0 - mat->nu * mat->nu * phi;
-    m->section_phi = phi;
     if (opt->notch == FZ_NOTCH_ELASTICITY)
       for (int i = 0; i < m->nsplines; ++i)
         fz_beam_set_notch_nu(&m->beams[i], mat->nu / (1.0 - phi * mat->nu));
@@ -826,7 +802,55 @@ double fz_model_spline_thickness(const fz_model *m, int i, double s0) {
 }
 double fz_model_spline_EI(const fz_model *m, int i, double s0) {
   const double t = fz_beam_thickness(&m->beams[i], s0);
-  return m->stiff * m->beams[i].depth * t * t * t / 12.0;
+  return m->stiff * m->beams[i].depth * t * t * t /
+         (12.0 * fz_beam_notch_factor(&m->beams[i], s0));
+}
+
+void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
+                               double *f1) {
+  const fz_beam *bm = &m->beams[i];
+  *f0 = 0.0;
+  *f1 = 1.0;
+  if (bm->law_len > 0.0 && bm->L > 0.0) {
+    *f0 = bm->law_off / bm->L;
+    *f1 = (bm->law_off + bm->law_len) / bm->L;
+  }
+}
+
+void fz_model_spline_neck(const fz_model *m, int i, fz_spline_neck *out) {
+  enum { N = 400 };
+  const fz_beam *bm = &m->beams[i];
+  double f0, f1, lo, len;
+  int kmin = 0;
+  fz_model_spline_law_range(m, i, &f0, &f1);
+  lo = f0 * bm->L;
+  len = (f1 - f0) * bm->L;
+  out->tmin = HUGE_VAL;
+  out->tmax = out->flex = 0.0;
+  out->s_min = out->s_max = lo;
+  out->length = len;
+  for (int k = 0; k <= N; ++k) {
+    const double s0 = lo + len * k / N, t = fz_beam_thickness(bm, s0);
+    out->flex += (k == 0 || k == N ? 0.5 : 1.0) * len / N / (t * t * t);
+    if (t < out->tmin) {
+      out->tmin = t;
+      out->s_min = s0;
+      kmin = k;
+    }
+    if (t > out->tmax) {
+      out->tmax = t;
+      out->s_max = s0;
+    }
+  }
+  out->rho = HUGE_VAL;
+  if (out->tmax > 1.05 * out->tmin && kmin > 0 && kmin < N) {
+    const double h = 1e-3 * len,
+                 d2 = (fz_beam_thickness(bm, out->s_min + h) - 2.0 * out->tmin +
+                       fz_beam_thickness(bm, out->s_min - h)) /
+                      (h * h);
+    if (d2 > 0.0)
+      out->rho = 2.0 / d2;
+  }
 }
 double fz_model_length_scale(const fz_model *m) {
   return m->lscale;

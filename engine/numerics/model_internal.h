@@ -40,7 +40,6 @@ struct fz_model {
    * energies, forces, multipliers and the mass matrix are divided by it,
    * and what leaves the model (torque, public energies) is multiplied. */
   double stiff;
-  double section_phi; /* section: auto's phi (0: plane stress) */
   double depth;                     /* mm */
   double body2_mass, body2_inertia; /* t, t mm^2: set with the mass matrix
                                        (NaN before) */

@@ -115,14 +115,13 @@ static void recover(const fz_beam *bm, const loads *L, fz_beam_strain *s,
 
 /* The largest strain of either surface at u: from the section forces when
  * @p L is given (an equilibrium), else from the spline. */
-static double surface_strain(const fz_beam *bm, const loads *L,
-                             fz_beam_strain *s) {
+static double surface_strain(const loads *L, fz_beam_strain *s, double F,
+                             double kt) {
   if (!L) /* the moment is EI kappa, and the stress that of the section's M */
-    s->kappa /= fz_beam_notch_factor(bm, s->s0);
+    s->kappa /= F;
   /* The surface's bending strain with its concentration (model.notch:
-   * elasticity; 1 otherwise). */
-  return fabs(s->eps) +
-         0.5 * fabs(s->kappa) * s->t * fz_beam_stress_factor(bm, s->s0);
+   * elasticity; F = kt = 1 otherwise). */
+  return fabs(s->eps) + 0.5 * fabs(s->kappa) * s->t * kt;
 }
 
 static double surface(const fz_beam *bm, const double *P, const loads *L,
@@ -132,7 +131,11 @@ static double surface(const fz_beam *bm, const double *P, const loads *L,
   fz_beam_strain_at(bm, P, u, left, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, left);
-  f = surface_strain(bm, L, &s);
+  {
+    double F, kt;
+    fz_beam_notch_at(bm, s.s0, &F, &kt);
+    f = surface_strain(L, &s, F, kt);
+  }
   if (st)
     *st = s;
   return f;
@@ -245,7 +248,7 @@ static int beam_points(const fz_beam *bm, const double *P, const loads *L,
       recover(bm, L, &st, sm->u, sm->left);
     pt[np].u = sm->u;
     pt[np].left = sm->left;
-    pt[np].f = surface_strain(bm, L, &st);
+    pt[np].f = surface_strain(L, &st, sm->F, sm->kt);
     pt[np].cut = cut;
     ++np;
   }
@@ -410,13 +413,13 @@ static void section(const fz_model *m, const double *q, const loads *L, int i,
   const fz_beam *bm = &m->beams[i];
   const double u = fz_beam_u_of_fraction(bm, at);
   fz_beam_strain s;
-  double kt;
+  double F, kt;
   fz_beam_strain_at(bm, q + m->off[i], u, at >= 1.0, L == NULL, &s);
   if (L)
     recover(bm, L, &s, u, at >= 1.0);
-  else /* as in surface_strain */
-    s.kappa /= fz_beam_notch_factor(bm, s.s0);
-  kt = fz_beam_stress_factor(bm, s.s0);
+  fz_beam_notch_at(bm, s.s0, &F, &kt);
+  if (!L) /* as in surface_strain */
+    s.kappa /= F;
   out->s0 = s.s0;
   out->eps = s.eps;
   out->kappa = s.kappa;
@@ -429,17 +432,6 @@ static void section(const fz_model *m, const double *q, const loads *L, int i,
   /* the surfaces' bending stress with its concentration */
   out->stress_top = fz_model_E(m) * (s.eps - 0.5 * kt * s.kappa * s.t);
   out->stress_bottom = fz_model_E(m) * (s.eps + 0.5 * kt * s.kappa * s.t);
-}
-
-void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
-                               double *f1) {
-  const fz_beam *bm = &m->beams[i];
-  *f0 = 0.0;
-  *f1 = 1.0;
-  if (bm->law_len > 0.0 && bm->L > 0.0) {
-    *f0 = bm->law_off / bm->L;
-    *f1 = (bm->law_off + bm->law_len) / bm->L;
-  }
 }
 
 void fz_model_spline_strain(const fz_model *m, const double *q,

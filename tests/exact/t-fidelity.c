@@ -35,6 +35,7 @@
 #include <flexzoo/flexzoo.h>
 
 #include "../caserun.h"
+#include "../exact.h"
 #include "../tap.h"
 
 #define E 20000.0
@@ -43,38 +44,46 @@ static fz_registry *reg;
 static double nu = 0.3; /* the material's, for run() */
 static int quick;       /* run(): to 1 deg at accuracy 1e-9 (k(0) tests) */
 
-/* k(0) and T(30 deg) of @p hinge with the model mapping @p model ("" for
- * none). */
-static int run(const char *hinge, const char *model, double *k0, double *t30,
-               double *z30) {
+/* Solve one case of @p hinge, @p model ("" for none) and section depth
+ * @p depth (mm): to 30 deg at accuracy 1e-10, or with `quick` to 1 deg at
+ * 1e-9; rows at 0 and at the end. 0 when it solved (free @p r after). */
+static int solve(case_run *r, const char *hinge, const char *model,
+                 double depth) {
   char yaml[1024];
-  case_run r;
-  int ok;
   snprintf(yaml, sizeof yaml,
            "flexzoo: 1\n"
            "cases:\n"
            "  - name: f\n"
            "    hinge: %s\n"
            "    material: {E: 20000, nu: %.17g}\n"
+           "    section: {depth: %.17g}\n"
            "    discretization: {accuracy: %s}\n"
            "    drive: {from: 0, to: %s}\n"
            "    solver: {tolerance: 1e-12}\n"
            "    output: {every: %s, quantities: [torque, stiffness, "
-           "reference_point]}\n"
+           "reference_point, stress]}\n"
            "%s%s%s",
-           hinge, nu, quick ? "1e-9" : "1e-10", quick ? "1" : "30",
+           hinge, nu, depth, quick ? "1e-9" : "1e-10", quick ? "1" : "30",
            quick ? "1" : "30", *model ? "    model: " : "", model,
            *model ? "\n" : "");
-  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
-  ok = r.ok && r.res.nsamples == 2;
-  if (ok) {
+  case_run_yaml(r, reg, "t-fidelity.yaml", yaml);
+  return r->ok && r->res.nsamples == 2 ? 0 : -1;
+}
+
+/* k(0) and T(30 deg) (T(1 deg) with `quick`) of @p hinge with the model
+ * mapping @p model ("" for none), and body 2's point there. */
+static int run(const char *hinge, const char *model, double *k0, double *t30,
+               double *z30) {
+  case_run r;
+  const int rc = solve(&r, hinge, model, 1.0);
+  if (rc == 0) {
     *k0 = case_run_slot(&r, 0, FZ_Q_STIFFNESS)[0];
     *t30 = case_run_slot(&r, 1, FZ_Q_TORQUE)[0];
     if (z30)
       memcpy(z30, case_run_slot(&r, 1, FZ_Q_REFERENCE_POINT), 2 * sizeof *z30);
   }
   case_run_free(&r);
-  return ok ? 0 : -1;
+  return rc;
 }
 
 static void paper_model(void) {
@@ -87,7 +96,7 @@ static void paper_model(void) {
         run(hinges[i], "", &k1, &t1, z1) |
         run(hinges[i], "{notch: elasticity, junctions: elastic, section: auto}",
             &k2, &t2, z2) |
-        run(hinges[i], "{notch: beam, junctions: rigid, section: plane_stress}",
+        run(hinges[i], PAPER_MODEL,
             &kp, &tp, NULL);
     tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] &&
                z1[1] == z2[1] && kp > k1,
@@ -155,7 +164,7 @@ static void leaf_fe(void) {
              "{plugin: leaf, params: {gap: %g, thickness: 1}}", fe[i].L);
     rc = run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}",
              &k0, &t30, NULL) |
-         run(hinge, "{notch: beam, junctions: rigid, section: plane_stress}",
+         run(hinge, PAPER_MODEL,
              &kr, &tr, NULL);
     tap_ok(rc == 0 && fabs(k0 / fe[i].k_fe - 1) < 0.01,
            "leaf t/L = %g one piece with its bodies: elastic junctions %.6g "
@@ -169,7 +178,7 @@ static void leaf_fe(void) {
 static void notch_junctions(void) {
   double kr, tr, ke, te;
   const int rc = run("{plugin: circular}",
-                     "{notch: beam, junctions: rigid, section: plane_stress}",
+                     PAPER_MODEL,
                      &kr, &tr, NULL) |
                  run("{plugin: circular}",
                      "{notch: beam, junctions: elastic, section: plane_stress}",
@@ -186,7 +195,7 @@ static void notch_junctions(void) {
 static void plane_strain(void) {
   double k1, t1, k2, t2;
   const int rc = run("{plugin: solid-cross}",
-                     "{notch: beam, junctions: rigid, section: plane_stress}",
+                     PAPER_MODEL,
                      &k1, &t1, NULL) |
                  run("{plugin: solid-cross}",
                      "{notch: beam, junctions: rigid, section: plane_strain}",
@@ -263,6 +272,29 @@ static void notch_monotonic(void) {
          prev);
 }
 
+static void notch_exact(void) {
+  /* The corrected EI is the model's own: under a pure moment its exact
+   * solution (the compliance integral of fz_model_spline_EI) holds to the
+   * same digits as the beam model's (tests/exact/t-single-beam). */
+  const double A[2] = {90.0, 0.0};
+  const fz_plugin_entry *pe = fz_registry_find(reg, "circular");
+  case_run r;
+  double et = NAN, ez = NAN;
+  const int saved = quick;
+  quick = 0; /* to 30 deg at 1e-10 */
+  if (solve(&r, "{plugin: circular, params: {gap: 20, tmin: 2}}",
+            "{notch: elasticity, junctions: rigid, section: plane_stress}",
+            1.0) == 0 &&
+      pe)
+    fz_exact_run_errors(&r.res, &r.sc->cases[0], pe->type, A, 20.0, &et, &ez);
+  quick = saved;
+  tap_ok(et < 1e-9 && ez < 1e-9,
+         "circular t/R = 0.2, notch elasticity: torque and body 2's point "
+         "at 0 and 30 deg are the exact solution of its own EI (%.1g, %.1g)",
+         et, ez);
+  case_run_free(&r);
+}
+
 static void notch_plane_strain(void) {
   /* Plane strain: E' = E / (1 - nu^2) and nu' = nu / (1 - nu) in the
    * correction, so k equals plane stress at nu' times 1 / (1 - nu^2). */
@@ -306,7 +338,7 @@ static void notch_fe(void) {
     double kb, ke, tq;
     const int rc =
         run(fe[i].hinge,
-            "{notch: beam, junctions: rigid, section: plane_stress}", &kb, &tq,
+            PAPER_MODEL, &kb, &tq,
             NULL) |
         run(fe[i].hinge,
             "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke,
@@ -320,23 +352,11 @@ static void notch_fe(void) {
 }
 
 /* The largest stress over the neck's nominal 6 T / (d t^2) at 1 deg. */
+/* The largest stress over the neck's nominal 6 T / (d t^2) at the end. */
 static double kt_of(const char *hinge, const char *model, double t) {
-  char yaml[1024];
   case_run r;
   double kt = NAN;
-  snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
-           "cases:\n"
-           "  - name: f\n"
-           "    hinge: %s\n"
-           "    material: {E: 20000, nu: 0.3}\n"
-           "    discretization: {accuracy: 1e-9}\n"
-           "    drive: {from: 0, to: 1}\n"
-           "    output: {every: 1, quantities: [torque, stress]}\n"
-           "    model: %s\n",
-           hinge, model);
-  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
-  if (r.ok && r.res.nsamples == 2)
+  if (solve(&r, hinge, model, 1.0) == 0)
     kt = case_run_slot(&r, 1, FZ_Q_STRESS)[0] /
          (6 * fabs(case_run_slot(&r, 1, FZ_Q_TORQUE)[0]) / (t * t));
   case_run_free(&r);
@@ -364,7 +384,7 @@ static void notch_kt(void) {
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     const double
         kb = kt_of(fe[i].hinge,
-                   "{notch: beam, junctions: rigid, section: plane_stress}",
+                   PAPER_MODEL,
                    fe[i].t),
         ke = kt_of(
             fe[i].hinge,
@@ -380,23 +400,12 @@ static void notch_kt(void) {
 
 /* k(0) (N mm/rad) of @p hinge at depth @p b (mm) with section @p sec. */
 static double k_depth(const char *hinge, double b, const char *sec) {
-  char yaml[1024];
+  char model[128];
   case_run r;
   double k = NAN;
-  snprintf(yaml, sizeof yaml,
-           "flexzoo: 1\n"
-           "cases:\n"
-           "  - name: f\n"
-           "    hinge: %s\n"
-           "    material: {E: 20000, nu: 0.3}\n"
-           "    section: {depth: %.17g}\n"
-           "    discretization: {accuracy: 1e-9}\n"
-           "    drive: {from: 0, to: 1}\n"
-           "    output: {every: 1, quantities: [stiffness]}\n"
-           "    model: {notch: beam, junctions: rigid, section: %s}\n",
-           hinge, b, sec);
-  case_run_yaml(&r, reg, "t-fidelity.yaml", yaml);
-  if (r.ok && r.res.nsamples == 2)
+  snprintf(model, sizeof model, "{notch: beam, junctions: rigid, section: %s}",
+           sec);
+  if (solve(&r, hinge, model, b) == 0)
     k = case_run_slot(&r, 0, FZ_Q_STIFFNESS)[0];
   case_run_free(&r);
   return k;
@@ -462,6 +471,7 @@ int main(void) {
   notch_asymptote();
   notch_monotonic();
   notch_plane_strain();
+  notch_exact();
   notch_fe();
   notch_kt();
   section_auto();

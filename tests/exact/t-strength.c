@@ -530,8 +530,9 @@ static void design_example(void) {
     const double A[2] = {95.0, 0.0};
     double tmin = 0.0, want;
     fz_model *m;
-    paper.model = (fz_model_options){FZ_JUNCTIONS_RIGID,
-                                     FZ_SECTION_PLANE_STRESS, FZ_NOTCH_BEAM};
+    paper.model = (fz_model_options){.junctions = FZ_JUNCTIONS_RIGID,
+                                     .section = FZ_SECTION_PLANE_STRESS,
+                                     .notch = FZ_NOTCH_BEAM};
     memset(&res, 0, sizeof res);
     m = fz_case_build(c, reg, path, &res, &err);
     if (!m || fz_case_solve(c, m, path, &res, &err) < 0) {

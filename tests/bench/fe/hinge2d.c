@@ -107,6 +107,22 @@ static void block(mesh *m, int nx, int ny, const double *xs,
   free(id);
 }
 
+/* The block on the stations xs[0..2nx] (x > 0) and its mirror image at -x:
+ * a body on either side of the hinge. Leaves xs mirrored. */
+static void block_and_mirror(mesh *m, int nx, int ny, double *xs,
+                             double (*y)(double x, double eta, const void *ctx),
+                             const double *etas, const void *ctx) {
+  block(m, nx, ny, xs, y, etas, ctx);
+  /* mirrored, the stations run right to left: reversed */
+  for (int i = 0; i < nx; ++i) {
+    const double tmp = xs[i];
+    xs[i] = -xs[2 * nx - i];
+    xs[2 * nx - i] = -tmp;
+  }
+  xs[nx] = -xs[nx]; /* the middle one, its own mirror */
+  block(m, nx, ny, xs, y, etas, ctx);
+}
+
 static int cmp_xy(const void *pa, const void *pb) {
   const node *a = *(node *const *)pa, *b = *(node *const *)pb;
   if (a->x != b->x)
@@ -520,16 +536,7 @@ int main(int argc, char **argv) {
       const double W = 2.0 * g.R;
       int nb = stations(g.R, g.R + W, xs[2 * nx] - xs[2 * nx - 2], 1.3,
                         g.H / (2.0 * ny) * 4, xs, 20000);
-      block(&m, nb, ny, xs, y_flat, etas, &g);
-      for (int i = 0; i <= 2 * nb; ++i)
-        xs[i] = -xs[i];
-      /* (mirrored stations run right to left: reverse them) */
-      for (int i = 0; i < nb; ++i) {
-        double tmp = xs[i];
-        xs[i] = xs[2 * nb - i];
-        xs[2 * nb - i] = tmp;
-      }
-      block(&m, nb, ny, xs, y_flat, etas, &g);
+      block_and_mirror(&m, nb, ny, xs, y_flat, etas, &g);
       xl = -g.R - W;
       xr = g.R + W;
     }
@@ -563,22 +570,11 @@ int main(int argc, char **argv) {
       {
         const int nyr = (nyb - 1) / 2;
         geo gb = g;
-        double etab[4000];
         int nb;
         gb.H = 2.0; /* y_flat(eta) = eta: the rows are the y themselves */
-        for (int j = 0; j < nyb; ++j)
-          etab[j] = yb[j];
         nb = stations(0.5 * g.L, 0.5 * g.L + W, g.t / (2.0 * refine), 1.2,
                       W / 8, xs, 20000);
-        block(&m, nb, nyr, xs, y_flat, etab, &gb);
-        for (int i = 0; i <= 2 * nb; ++i)
-          xs[i] = -xs[i];
-        for (int i = 0; i < nb; ++i) {
-          double tmp = xs[i];
-          xs[i] = xs[2 * nb - i];
-          xs[2 * nb - i] = tmp;
-        }
-        block(&m, nb, nyr, xs, y_flat, etab, &gb);
+        block_and_mirror(&m, nb, nyr, xs, y_flat, yb, &gb);
       }
       xl = -0.5 * g.L - W;
       xr = 0.5 * g.L + W;

@@ -38,30 +38,43 @@ fzcsv=$out/fe-flexzoo.csv
 : >"$csv"
 : >"$fzcsv"
 
+# flexzoo's runs: case_entry NAME PLUGIN PARAMS MODEL writes one case;
+# scene_run DEPTH TO EVERY QUANTITIES runs the cases on its standard input
+# (E 20000 MPa, nu 0.3, accuracy 1e-8, from 0 deg) into $out/fe/run.
+case_entry() {
+  echo "  - {name: $1, hinge: {plugin: $2, params: {$3}},"
+  echo "     model: {$4}}"
+}
+scene_run() {
+  {
+    echo "flexzoo: 1"
+    echo "defaults:"
+    echo "  material: {E: 20000, nu: 0.3}"
+    echo "  section: {depth: $1}"
+    echo "  discretization: {accuracy: 1e-8}"
+    echo "  drive: {from: 0, to: $2}"
+    echo "  output: {every: $3, quantities: [$4]}"
+    echo "cases:"
+    cat
+  } >"$out/fe/scene.yaml"
+  "$FLEXZOO" run -q --clean "$out/fe/scene.yaml" -o "$out/fe/run" >/dev/null
+}
+PAPER="notch: beam, junctions: rigid, section: plane_stress"
+
 # flexzoo GEOMETRY PLUGIN PARAMS T: k(0) in the four model settings, then
 # the largest stress over 6 M / (d t^2) with notch: elasticity (the neck's
 # or flat's thickness T).
 flexzoo() {
   geo=$1 plugin=$2 params=$3 tneck=$4
-  scene=$out/fe/scene.yaml
   {
-    echo "flexzoo: 1"
-    echo "defaults:"
-    echo "  material: {E: 20000, nu: 0.3}"
-    echo "  discretization: {accuracy: 1e-8}"
-    echo "  drive: {from: 0, to: 0.01}"
-    echo "  output: {every: 0.01, quantities: [torque, stiffness, stress]}"
-    echo "cases:"
-    echo "  - {name: paper, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: beam, junctions: rigid, section: plane_stress}}"
-    echo "  - {name: notch, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: elasticity, junctions: rigid, section: plane_stress}}"
-    echo "  - {name: junctions, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: beam, junctions: elastic, section: plane_stress}}"
-    echo "  - {name: both, hinge: {plugin: $plugin, params: {$params}},"
-    echo "     model: {notch: elasticity, junctions: elastic, section: plane_stress}}"
-  } >"$scene"
-  "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    case_entry paper $plugin "$params" "$PAPER"
+    case_entry notch $plugin "$params" \
+      "notch: elasticity, junctions: rigid, section: plane_stress"
+    case_entry junctions $plugin "$params" \
+      "notch: beam, junctions: elastic, section: plane_stress"
+    case_entry both $plugin "$params" \
+      "notch: elasticity, junctions: elastic, section: plane_stress"
+  } | scene_run 1 0.01 0.01 "torque, stiffness, stress" || exit 1
   line=$geo
   for c in paper notch junctions both; do
     line="$line,$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i }
@@ -159,22 +172,11 @@ depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
   for b in 0.3 1 3 10 30 100; do
     k3=$(HINGE2D_DIR=$out/fe HINGE2D_DEPTH=$b "$HINGE2D" "$@" rigid 1 0.3 | kfe) ||
       exit 1
-    scene=$out/fe/depth.yaml
     {
-      echo "flexzoo: 1"
-      echo "defaults:"
-      echo "  material: {E: 20000, nu: 0.3}"
-      echo "  section: {depth: $b}"
-      echo "  discretization: {accuracy: 1e-8}"
-      echo "  drive: {from: 0, to: 0.01}"
-      echo "  output: {every: 0.01, quantities: [stiffness]}"
-      echo "cases:"
-      for sec in plane_stress auto; do
-        echo "  - {name: $sec, hinge: {plugin: $plugin, params: {$params}},"
-        echo "     model: {notch: beam, junctions: rigid, section: $sec}}"
-      done
-    } >"$scene"
-    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
+      case_entry plane_stress $plugin "$params" "$PAPER"
+      case_entry auto $plugin "$params" \
+        "notch: beam, junctions: rigid, section: auto"
+    } | scene_run $b 0.01 0.01 stiffness || exit 1
     kps=$(sed -n 2p "$out/fe/run/plane_stress.csv" | cut -d, -f2)
     kau=$(sed -n 2p "$out/fe/run/auto.csv" | cut -d, -f2)
     echo "$name,$b,$(awk -v a=$k3 -v b=$ps 'BEGIN { print a / b }'),$(awk -v a=$kau -v b=$kps 'BEGIN { print a / b }')" >>"$fe3d"
@@ -207,20 +209,9 @@ rotation() { # rotation NAME PLUGIN PARAMS KIND ARGS...
       awk '{ for (i = 1; i < NF; ++i) if ($i == "T_fe") print $(i + 1) }') ||
       exit 1
     k2=$(grep "^$name $bodies refine 4 " "$csv" | kfe)
-    j=$bodies
-    scene=$out/fe/large.yaml
-    {
-      echo "flexzoo: 1"
-      echo "cases:"
-      echo "  - name: large"
-      echo "    hinge: {plugin: $plugin, params: {$params}}"
-      echo "    material: {E: 20000, nu: 0.3}"
-      echo "    discretization: {accuracy: 1e-8}"
-      echo "    drive: {from: 0, to: 30}"
-      echo "    model: {notch: elasticity, junctions: $j, section: plane_stress}"
-      echo "    output: {every: 30, quantities: [torque]}"
-    } >"$scene"
-    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    case_entry large $plugin "$params" \
+      "notch: elasticity, junctions: $bodies, section: plane_stress" |
+      scene_run 1 30 30 torque || exit 1
     tz=$(sed -n 3p "$out/fe/run/large.csv" | cut -d, -f2)
     echo "$name,$bodies,$k3,$t3,$k2,$tz" >>"$large"
   done
@@ -245,19 +236,8 @@ rotation "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
   echo "|---|---|---|---|"
   for G in 20 50; do
     kx=$(HINGE2D_DIR=$out/fe "$HINGE2D" cross $G 1 rigid 4 0.3 | kfe) || exit 1
-    scene=$out/fe/cross.yaml
-    {
-      echo "flexzoo: 1"
-      echo "cases:"
-      echo "  - name: cross"
-      echo "    hinge: {plugin: two-flexure-cross, params: {gap: $G, thickness: 1}}"
-      echo "    material: {E: 20000, nu: 0.3}"
-      echo "    discretization: {accuracy: 1e-8}"
-      echo "    drive: {from: 0, to: 0.01}"
-      echo "    model: {notch: beam, junctions: rigid, section: plane_stress}"
-      echo "    output: {every: 0.01, quantities: [stiffness]}"
-    } >"$scene"
-    "$FLEXZOO" run -q --clean "$scene" -o "$out/fe/run" >/dev/null || exit 1
+    case_entry cross two-flexure-cross "gap: $G, thickness: 1" "$PAPER" |
+      scene_run 1 0.01 0.01 stiffness || exit 1
     kz=$(sed -n 2p "$out/fe/run/cross.csv" | cut -d, -f2)
     awk -v g=$G -v a=$kx -v b=$kz 'BEGIN { printf "| gap %g, t 1 | %.6g | %.6g | %+.2f %% |\n", g, a, b, 100 * (b / a - 1) }'
   done
