@@ -38,6 +38,7 @@ libflexzoo_core_la_SOURCES = \
 	engine/util/error_util.c engine/util/error_util.h \
 	engine/numerics/bspline.c engine/numerics/bspline.h \
 	engine/numerics/beam.c engine/numerics/beam.h \
+	engine/numerics/strip2d.c engine/numerics/strip2d.h \
 	engine/numerics/strain_density.h \
 	engine/numerics/constraint.c engine/numerics/constraint.h \
 	engine/numerics/model.c engine/numerics/model_internal.h \

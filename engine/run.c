@@ -337,7 +337,7 @@ static void check_slender(fz_run_result *res, const fz_model *m,
              fz_model_spline_label(m, i), nk.tmin, nk.s_min, nk.rho,
              nk.tmin / nk.rho, limit,
              corrected ? "up to which model.notch: elasticity was validated "
-                         "against 2-D elasticity (within 1 %)"
+                         "against 2-D elasticity (within 0.1 %)"
                        : "where the beam model's stiffness errs by 5 % "
                          "(model.notch: elasticity corrects it)");
     } else if (nk.tmax > 0.1 * nk.length) {

@@ -78,11 +78,11 @@ typedef struct fz_model_options {
 #define FZ_NOTCH_SLOPE_SAT 0.5
 /**
  * The neck's t/rho up to which model.notch: elasticity was validated
- * against our plane-stress FE within 1 % (circular and elliptical notches
- * at least as deep as the neck is thick, nu 0.3 and 0.45); beyond it a run
- * warns. At t/rho = 1 the correction is within 4 %.
+ * against our plane-stress FE (circular, elliptical and parabolic notches,
+ * nu 0.3 and 0.45: within 0.1 %, its calibration being a 2-D solution of
+ * the same strip); beyond it a run warns.
  */
-#define FZ_NOTCH_VALIDATED 0.5
+#define FZ_NOTCH_VALIDATED 1.0
 /** The saturation of the stress concentration (fz_notch_kt), fitted to our
  * FE's Kt of necks: 1.0080, 1.0198, 1.0392, 1.0952, 1.1836 at t/rho =
  * 0.04, 0.1, 0.2, 0.5, 1 (DESIGN.md 6.5: 1.008, 1.020, 1.039, 1.18). */

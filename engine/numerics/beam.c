@@ -3,14 +3,17 @@
 #include <config.h>
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
 #include "beam.h"
 #include "bspline.h"
 #include "strain_density.h"
+#include "strip2d.h"
 
 /* Knot grading: spans are sized so that each carries an equal share of
  * the weight w(s) = (t_min / t(s))^GRADE_EXPONENT + GRADE_FLOOR. With
@@ -43,6 +46,17 @@
 #define MAX_BREAKS 32
 /* The step of the notch factor's differences, over its piece's length. */
 #define NOTCH_STEP 1e-4
+/* The width of the notch factor's smooth floor (fz_notch_factor): F =
+ * 1 + X within 7e-4 for X >= 0. */
+#define NOTCH_FLOOR_WIDTH 0.1
+/* The cap of the curvature term K (fz_notch_factor): K0 / (1 + |K0| / cap).
+ * Where a notch meets its body K0 = h h'' / (1 + h'^2) grows like h / d at
+ * distance d from the end: uncapped, F falls to its floor within 1e-3 of the
+ * gap from the body and the splines need 4-8 times the control points to
+ * resolve it (measured: 641 against 81 at accuracy 1e-8, circular t/R 0.4);
+ * the calibration (notch_calibrate) makes the total compliance the 2-D
+ * strip's whatever the cap. At a neck of t/rho <= 1 it changes F by < 1 %. */
+#define NOTCH_K_CAP 4.0
 
 double fz_beam_thickness(const fz_beam *bm, double s0) {
   if (bm->law_len > 0.0) { /* extended: constant beyond the law's ends */
@@ -60,11 +74,14 @@ double fz_beam_thickness(const fz_beam *bm, double s0) {
 
 double fz_notch_factor(double h, double dh, double d2h, double nu) {
   const double s2 = dh * dh, S = s2 / (1.0 + FZ_NOTCH_SLOPE_SAT * s2),
-               K = h * d2h / (1.0 + s2);
-  const double F = 1.0 + (1.2 + 0.8 * nu) * S - 0.4 * nu * K;
-  /* Only a surface curved far more tightly than the section is thick
-   * (h h'' > 2.5 / nu, far outside any validated range) reaches the floor. */
-  return F > 0.5 ? F : 0.5;
+               K0 = h * d2h / (1.0 + s2), K = K0 / (1.0 + fabs(K0) / NOTCH_K_CAP);
+  const double X = (1.2 + 0.8 * nu) * S - 0.4 * nu * K,
+               z = (X + 0.5) / NOTCH_FLOOR_WIDTH;
+  /* 1 + X, bounded below by 1/2 smoothly (a softplus): only a surface
+   * curved far more tightly than the section is thick (h h'' > 2.5 / nu,
+   * within a hair of where a notch meets its body) comes near the bound.
+   * A hard floor is a kink of EI the splines converge on at rate 1. */
+  return 0.5 + NOTCH_FLOOR_WIDTH * (fmax(z, 0.0) + log1p(exp(-fabs(z))));
 }
 
 static int cmp_double(const void *a, const void *b) {
@@ -125,11 +142,16 @@ static int notch_geometry(const fz_beam *bm, double s0, double g[3]) {
   return 1;
 }
 
+/* F where the law varies is the local factor times the beam's
+ * calibration to 2-D elasticity (notch_calibrate); 1 where it is constant. */
+static double scaled_factor(const fz_beam *bm, const double g[3]) {
+  const double F = fz_notch_factor(g[0], g[1], g[2], bm->notch_nu);
+  return g[1] != 0.0 || g[2] != 0.0 ? bm->notch_scale * F : F;
+}
+
 double fz_beam_notch_factor(const fz_beam *bm, double s0) {
   double g[3];
-  return notch_geometry(bm, s0, g)
-             ? fz_notch_factor(g[0], g[1], g[2], bm->notch_nu)
-             : 1.0;
+  return notch_geometry(bm, s0, g) ? scaled_factor(bm, g) : 1.0;
 }
 
 double fz_notch_kt(double h, double dh, double d2h) {
@@ -140,7 +162,7 @@ double fz_notch_kt(double h, double dh, double d2h) {
 void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
   double g[3];
   if (notch_geometry(bm, s0, g)) {
-    *F = fz_notch_factor(g[0], g[1], g[2], bm->notch_nu);
+    *F = scaled_factor(bm, g);
     *kt = fz_notch_kt(g[0], g[1], g[2]);
   } else {
     *F = *kt = 1.0;
@@ -155,10 +177,78 @@ static double bending_stiffness(const fz_beam *bm, double s0) {
          (12.0 * fz_beam_notch_factor(bm, s0));
 }
 
-void fz_beam_set_notch_nu(fz_beam *bm, double nu) {
+static double strip_law(double x, const void *bm) {
+  return fz_beam_thickness(bm, x);
+}
+
+static double compliance_density(double s0, void *bm) {
+  const double t = fz_beam_thickness(bm, s0);
+  return 12.0 * fz_beam_notch_factor(bm, s0) / (t * t * t);
+}
+
+/* Whether the law varies on [a, b]: its thickness at a few points. */
+static int law_varies(const fz_beam *bm, double a, double b) {
+  const double t0 = fz_beam_thickness(bm, 0.5 * (a + b));
+  for (int k = 1; k < 8; ++k)
+    if (fabs(fz_beam_thickness(bm, a + (b - a) * k / 8.0) - t0) >
+        1e-13 * t0)
+      return 1;
+  return 0;
+}
+
+/* The scale of F on the law's varying pieces that makes the beam's
+ * small-rotation compliance over the law's extent, between rigid bodies,
+ * that of the plane-stress strip of the same profile (strip2d.h): the local
+ * factor carries how the compliance is spread along the beam, the 2-D
+ * solution how much there is (it departs from the local factor's by up to
+ * 4 % at t/rho = 1, where the field is no longer a beam's). Left at 1 when
+ * the law is constant or the strip cannot be solved. */
+static void notch_calibrate(fz_beam *bm) {
+  const double lo = bm->law_len > 0.0 ? bm->law_off : 0.0,
+               hi = lo + (bm->law_len > 0.0 ? bm->law_len : bm->L);
+  double *cuts, c_var = 0.0, c_const = 0.0, c2d, mu;
+  int n = 0;
+  gsl_integration_cquad_workspace *w;
+  bm->notch_scale = 1.0;
+  cuts = malloc((size_t)bm->ncuts * sizeof *cuts);
+  w = gsl_integration_cquad_workspace_alloc(200);
+  if (!cuts || !w)
+    goto done;
+  for (int i = 0; i < bm->ncuts; ++i)
+    if (bm->cuts[i] >= lo && bm->cuts[i] <= hi &&
+        (n == 0 || bm->cuts[i] > cuts[n - 1]))
+      cuts[n++] = bm->cuts[i];
+  for (int i = 0; i + 1 < n; ++i) {
+    gsl_function f = {compliance_density, bm};
+    double v, e;
+    size_t ne;
+    if (!law_varies(bm, cuts[i], cuts[i + 1])) {
+      const double t = fz_beam_thickness(bm, 0.5 * (cuts[i] + cuts[i + 1]));
+      c_const += 12.0 * (cuts[i + 1] - cuts[i]) / (t * t * t);
+    } else if (gsl_integration_cquad(&f, cuts[i], cuts[i + 1], 0.0, 1e-11, w,
+                                     &v, &e, &ne) == GSL_SUCCESS) {
+      c_var += v;
+    } else {
+      goto done;
+    }
+  }
+  if (c_var > 0.0 &&
+      fz_strip2d_compliance(strip_law, bm, cuts, n, bm->notch_nu, 1, &c2d) ==
+          0) {
+    mu = (c2d - c_const) / c_var;
+    if (mu > 0.2 && mu < 5.0)
+      bm->notch_scale = mu;
+  }
+done:
+  gsl_integration_cquad_workspace_free(w);
+  free(cuts);
+}
+
+void fz_beam_calibrate_notch(fz_beam *bm, double nu) {
   if (!bm->notch)
     return;
   bm->notch_nu = nu;
+  notch_calibrate(bm);
   for (int k = 0; k < bm->ngauss; ++k)
     if (!bm->gp[k].membrane_only)
       bm->gp[k].EI = bending_stiffness(bm, bm->gp[k].s0);
@@ -723,6 +813,7 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->graded = disc->knots == FZ_KNOTS_GRADED;
   bm->notch = sh->notch;
   bm->notch_nu = sh->nu;
+  bm->notch_scale = 1.0;
   if (bm->notch && notch_cuts(bm, breaks, nbreaks, singular, nsingular) < 0) {
     fz_beam_clear(bm);
     return fz_error_set(err, -1, "out of memory");

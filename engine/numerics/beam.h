@@ -40,6 +40,8 @@ typedef struct fz_beam {
   double law_off, law_len;
   int notch;       /* EI = E d t^3 / (12 F), F = fz_beam_notch_factor */
   double notch_nu; /* the in-plane Poisson's ratio F takes */
+  double notch_scale; /* F's factor where the law varies: the 2-D strip's
+                         compliance over the local factor's (1: none) */
   double *cuts;    /* s0 (mm) of the law's breaks, ends included, sorted:
                       F's differences stay within one piece */
   int ncuts;
@@ -110,27 +112,30 @@ void fz_beam_clear(fz_beam *bm);
 double fz_beam_thickness(const fz_beam *bm, double s0);
 
 /**
- * The factor F >= 1/2 by which 2-D elasticity makes a beam of varying
+ * The factor F > 1/2 by which 2-D elasticity makes a beam of varying
  * thickness more compliant in bending than its thickness law says
  * (model.notch: elasticity; 1 otherwise): EI = E d t^3 / (12 F) at s0 (mm).
- * From the law's slope and curvature there (fz_notch_factor).
+ * The local factor (fz_notch_factor) of the law's slope and curvature
+ * there, times the beam's calibration to its plane-stress strip
+ * (fz_beam_calibrate_notch) where the law varies.
  */
 double fz_beam_notch_factor(const fz_beam *bm, double s0);
 
 /**
- * The notch correction of a symmetric profile of half-thickness h with
+ * The local notch factor of a symmetric profile of half-thickness h with
  * slope h' and curvature h'' (per unit length; mm, -, 1/mm) in a material
  * of in-plane Poisson's ratio nu:
  *   F = 1 + (6/5 + 4 nu/5) S - (2 nu/5) K,
- *   S = h'^2 / (1 + FZ_NOTCH_SLOPE_SAT h'^2),  K = h h'' / (1 + h'^2).
- * For small slopes it is the compliance of the statically admissible 2-D
- * field that carries the beam's stress sigma_xx = M y / I with the shear
- * and transverse stresses the sloping, traction-free surfaces require
- * (exact to first order in h'^2 and h h'': the error of that field's
- * energy is of second order); over a circular notch it gives the
- * 0.4 t/R of DESIGN.md 6.5 for any nu. The saturation makes it finite
- * where the slope is infinite (a notch meeting its body) and was
- * calibrated against our plane-stress FE (tests/bench/fe).
+ *   S = h'^2 / (1 + FZ_NOTCH_SLOPE_SAT h'^2),  K = K0 / (1 + |K0| / 4),
+ *   K0 = h h'' / (1 + h'^2),
+ * bounded below by 1/2 smoothly. For small slopes it is the compliance of
+ * the statically admissible 2-D field that carries the beam's stress
+ * sigma_xx = M y / I with the shear and transverse stresses the sloping,
+ * traction-free surfaces require (exact to first order in h'^2 and h h'':
+ * the error of that field's energy is of second order); over a circular
+ * notch it gives the 0.4 t/R of DESIGN.md 6.5 for any nu. The saturations
+ * keep it finite and smooth where the slope is infinite (a notch meeting
+ * its body); the beam's calibration sets how much compliance there is.
  */
 double fz_notch_factor(double h, double dh, double d2h, double nu);
 
@@ -146,9 +151,14 @@ double fz_notch_factor(double h, double dh, double d2h, double nu);
  */
 double fz_notch_kt(double h, double dh, double d2h);
 
-/** Rebuild the bending stiffness of the Gauss points with the notch
- * correction's Poisson's ratio @p nu (section: auto); no-op when off. */
-void fz_beam_set_notch_nu(fz_beam *bm, double nu);
+/** Calibrate the notch correction (model.notch: elasticity; no-op when
+ * off) with the in-plane Poisson's ratio @p nu: F on the law's varying
+ * pieces is scaled so that the beam's compliance over the law's extent,
+ * between rigid bodies, is that of the plane-stress strip of its profile
+ * (fz_strip2d_compliance); then the bending stiffness of the Gauss points
+ * and the samples' factors are rebuilt. The model calls it once per beam;
+ * until then the scale is 1 (the local factor alone). */
+void fz_beam_calibrate_notch(fz_beam *bm, double nu);
 
 /** Both notch factors of the law at s0 (mm), from one evaluation of its
  * geometry: @p F (fz_notch_factor) and @p kt (fz_notch_kt); 1 and 1 when

@@ -738,14 +738,23 @@ fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
     return NULL;
   }
   rc = model_finalize(m, b, mat, depth, disc, opt, err);
-  if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
-    /* The modulus E / (1 - nu^2 phi), and the in-plane nu of the notch
-     * correction between nu and nu / (1 - nu) alike. */
-    const double phi = section_phi(m, depth);
-    m->stiff /= 1.0 - mat->nu * mat->nu * phi;
-    if (opt->notch == FZ_NOTCH_ELASTICITY)
-      for (int i = 0; i < m->nsplines; ++i)
-        fz_beam_set_notch_nu(&m->beams[i], mat->nu / (1.0 - phi * mat->nu));
+  if (rc >= 0 && opt && opt->notch == FZ_NOTCH_ELASTICITY) {
+    /* The in-plane nu of the notch correction: nu (plane stress), nu / (1 -
+     * nu) (plane strain, set by model_finalize) or, section: auto, between
+     * them as the modulus E / (1 - nu^2 phi) is; then each beam's law is
+     * calibrated on its 2-D strip once. */
+    double phi = 0.0;
+    if (opt->section == FZ_SECTION_AUTO) {
+      phi = section_phi(m, depth);
+      m->stiff /= 1.0 - mat->nu * mat->nu * phi;
+    }
+    for (int i = 0; i < m->nsplines; ++i)
+      fz_beam_calibrate_notch(&m->beams[i],
+                              opt->section == FZ_SECTION_AUTO
+                                  ? mat->nu / (1.0 - phi * mat->nu)
+                                  : m->beams[i].notch_nu);
+  } else if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
+    m->stiff /= 1.0 - mat->nu * mat->nu * section_phi(m, depth);
   }
   rc = rc < 0 ? rc : fz_model_check(m, err);
   builder_free(b);
