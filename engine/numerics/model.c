@@ -12,6 +12,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "kkt.h"
+#include "strip2d.h"
 #include "model_internal.h"
 #include "util/error_util.h"
 
@@ -342,12 +343,83 @@ static double law_at(const fz_builder *b, const fz_model *m, int i, double s0,
   return s->thickness ? s->thickness(s0, L0, m->params) : s->thickness_const;
 }
 
+static int cmp_double(const void *pa, const void *pb) {
+  const double x = *(const double *)pa, y = *(const double *)pb;
+  return (x > y) - (x < y);
+}
+
+/* The law of spline i for the 2-D strip, continued at its end thicknesses
+ * beyond [0, L0] (the blank). */
+typedef struct {
+  const fz_builder *b;
+  const fz_model *m;
+  int i;
+  double L0, t0, t1;
+} blank_law;
+
+static double blank_law_at(double x, const void *ctx) {
+  const blank_law *r = ctx;
+  return x <= 0.0    ? r->t0
+         : x >= r->L0 ? r->t1
+                      : law_at(r->b, r->m, r->i, x, r->L0);
+}
+
+/* The root length of end e of spline i where its law is not flat (a notch
+ * or a fillet meeting its body), in units of the end's thickness T: the
+ * body taken as the blank continuing at T, its own bending (a beam's, 12 l
+ * / T^3 over a length l) the body's business. From three plane-stress
+ * strips (strip2d.h) over the last 2 T of the law (all of it if shorter):
+ * the law between rigid bodies, the law with the blank 3 T long beyond the
+ * end, and a uniform strip 3 T long for the rigid clamp's own restraint,
+ * which the real blank does not have. NAN when a strip cannot be solved. */
+static double blank_root(const fz_builder *b, const fz_model *m, int i, int e,
+                         double L0, double nu) {
+  blank_law r = {b, m, i, L0, law_at(b, m, i, 0.0, L0),
+                 law_at(b, m, i, L0, L0)};
+  const double T = e ? r.t1 : r.t0, ell = 3.0 * T, w = fmin(L0, 2.0 * T);
+  const double lo = e ? L0 - w : 0.0, hi = e ? L0 : w;
+  double cuts[MAX_ITEMS + 3], ext[MAX_ITEMS + 3], c_law, c_ext, c_uni;
+  int n = 0;
+  cuts[n++] = lo;
+  for (int k = 0; k < b->nfeatures; ++k) {
+    const double x = b->features[k].at * L0;
+    if (b->features[k].spline == i && x > lo && x < hi)
+      cuts[n++] = x;
+  }
+  cuts[n++] = hi;
+  qsort(cuts + 1, (size_t)n - 2, sizeof *cuts, cmp_double);
+  if (e) {
+    memcpy(ext, cuts, (size_t)n * sizeof *ext);
+    ext[n] = hi + ell;
+  } else {
+    ext[0] = lo - ell;
+    memcpy(ext + 1, cuts, (size_t)n * sizeof *ext);
+  }
+  {
+    const double uni[2] = {hi, hi + ell};
+    blank_law u = r;
+    u.t0 = u.t1 = T;
+    u.L0 = 0.0; /* the blank alone: T everywhere */
+    if (fz_strip2d_compliance(blank_law_at, &r, cuts, n, nu, 1, &c_law) < 0 ||
+        fz_strip2d_compliance(blank_law_at, &r, ext, n + 1, nu, 1, &c_ext) <
+            0 ||
+        fz_strip2d_compliance(blank_law_at, &u, uni, 2, nu, 1, &c_uni) < 0)
+      return NAN;
+  }
+  /* c_ext = c_law + 12 (ell + root) / T^3 + (c_uni - 12 ell / T^3) / 2 */
+  return ((c_ext - c_law - 0.5 * (c_uni - 12.0 * ell / (T * T * T))) * T * T *
+              T / 12.0 -
+          ell) /
+         T;
+}
+
 /* Elastic junctions: each end of spline i clamped to a body is extended
- * into it by FZ_ROOT_LENGTH times its thickness there (ext[i][0], [1]);
+ * into it by FZ_ROOT_LENGTH times its thickness there (ext[i][0], [1]),
+ * by the blank's root length (blank_root) where the law is not flat;
  * the joins' and breakpoints' fractions are remapped to the longer beam,
  * a law that is not flat at a lengthened end gets a slope break there,
  * and an arc's clamp edges turn with its end tangents (rot). */
-static int extend_at_junctions(fz_builder *b, const fz_model *m,
+static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
                                double (*ext)[2], double (*rot)[2]) {
   for (int i = 0; i < b->nsplines; ++i) {
     const fz_spline_spec *s = &b->specs[i];
@@ -358,10 +430,17 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m,
     for (int k = 0; k < b->nclamps; ++k)
       if (b->clamps[k].spline == i) {
         const int e = b->clamps[k].end == FZ_END;
-        const double t = law_at(b, m, i, e ? L0 : 0.0, L0);
+        const double t = law_at(b, m, i, e ? L0 : 0.0, L0),
+                     tn = law_at(b, m, i, e ? L0 * (1 - 1e-6) : 1e-6 * L0, L0);
+        double root = FZ_ROOT_LENGTH;
         if (!(isfinite(t) && t > 0.0))
           return -1; /* (the beam's own check names it) */
-        ext[i][e] = FZ_ROOT_LENGTH * t;
+        if (fabs(tn - t) > 1e-12 * t) {
+          const double r = blank_root(b, m, i, e, L0, nu);
+          if (isfinite(r) && r > 0.0)
+            root = r;
+        }
+        ext[i][e] = root * t;
       }
     if (ext[i][0] == 0.0 && ext[i][1] == 0.0)
       continue;
@@ -410,7 +489,11 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
   if (!m->beams || !m->off || !m->cons || !m->user_data)
     return fz_error_set(err, -1, "out of memory");
   if (opt && opt->junctions == FZ_JUNCTIONS_ELASTIC)
-    (void)extend_at_junctions(b, m, ext, rot);
+    (void)extend_at_junctions(
+        b, m,
+        opt->section == FZ_SECTION_PLANE_STRAIN ? mat->nu / (1.0 - mat->nu)
+                                                : mat->nu,
+        ext, rot);
   for (i = 0; i < b->nsplines; ++i) { /* the laws' data live with the model */
     m->user_data[i] = b->user[i];
     b->user[i] = NULL;

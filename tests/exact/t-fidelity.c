@@ -183,10 +183,11 @@ static void notch_junctions(void) {
                  run("{plugin: circular}",
                      "{notch: beam, junctions: elastic, section: plane_stress}",
                      &ke, &te, NULL);
-  /* Its ends are the 102 mm blank: 0.42 x 102 mm more of it is little
-   * next to the 2 mm neck (compliance 2 x 43 / 102^3 against the neck's
-   * integral, 5e-5). */
-  tap_ok(rc == 0 && ke < kr && kr / ke - 1 < 1e-4,
+  /* Its ends are the 102 mm blank, continued by the blank's root (about
+   * 1.2 blank heights at t/R = 0.04, blank_root in model.c): little next
+   * to the 2 mm neck (compliance 2 x 1.2 x 102 x 12 / 102^3 against the
+   * neck's integral, 1.5e-4). */
+  tap_ok(rc == 0 && ke < kr && kr / ke - 1 < 3e-4,
          "circular (the paper's): elastic junctions change k(0) by %.1e "
          "(its thick ends)",
          ke / kr - 1);

@@ -24,7 +24,9 @@
  *
  * Output, one line: the shape, bodies, refine, nu, elements, k_fe, k_beam
  * (N mm/rad: the beam model's exact stiffness, 1 / int 12 dx / (E t^3)),
- * and k_fe / k_beam - 1; for a notch or fillet also Kt, the largest
+ * and k_fe / k_beam - 1; for a notch or fillet in one piece C_blank, the
+ * compliance (rad / (N mm)) of its two blocks' own bending, 2 x 12 W /
+ * (E H^3) for blocks W long and the blank H high; for a notch or fillet also Kt, the largest
  * surface stress over the neck's nominal 6 M / (d t^2), and where (x from
  * the centre, mm). Environment: CCX (default ccx), HINGE2D_DIR (where the
  * deck goes; default .); HINGE2D_DEPTH (mm): the mesh extruded into
@@ -712,6 +714,11 @@ int main(int argc, char **argv) {
              "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne, k_fe,
              k_beam, k_fe / k_beam - 1.0);
+      if (elastic && g.kind != K_LEAF && g.kind != K_CROSS)
+        /* the blocks' own bending, a beam's under the pure moment: the
+         * bodies', not the hinge's (run-fe.sh takes it out) */
+        printf(" C_blank %.10g",
+               2.0 * 12.0 * (2.0 * g.R) / (E_MOD * g.H * g.H * g.H));
       if (depth > 0.0)
         printf(" depth %g", depth);
       else if (strain)

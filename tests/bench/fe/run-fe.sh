@@ -138,10 +138,12 @@ awk -F, -v fecsv="$csv" '
     while ((getline line < fecsv) > 0) {
       g = geo(line); b = (line ~ / rigid /) ? "rigid" : "elastic"
       k = field(line, "k_fe")
+      cb = field(line, "C_blank") # one-piece notches: the blocks bending out
+      if (cb != "") k = 1 / (1 / k - cb)
       if (line ~ / refine 4 /) fe[g, b] = k; else coarse[g, b] = k
       if (line ~ / refine 4 / && b == "rigid") kt[g] = field(line, "Kt")
     }
-    print "| geometry (mm) | FE k, rigid bodies | FE k, one piece | FE mesh error | paper model vs rigid | notch: elasticity vs rigid | paper model vs one piece | notch: elasticity, junctions: elastic vs one piece |"
+    print "| geometry (mm) | FE k, rigid bodies | FE k, one piece¹ | FE mesh error | paper model vs rigid | notch: elasticity vs rigid | paper model vs one piece | notch: elasticity, junctions: elastic vs one piece |"
     print "|---|---|---|---|---|---|---|---|"
   }
   {
@@ -154,6 +156,8 @@ awk -F, -v fecsv="$csv" '
     if (kt[g] != "") { ++nk; kg[nk] = g; kf[nk] = kt[g]; kz[nk] = $6 }
   }
   END {
+    print ""
+    print "¹ Notches and fillets: blocks of the blank'"'"'s height H, a gap W long, each side; their own bending as beams, 2 × 12 W / (E d H³) (exact under a pure moment), is taken out of the FE compliance: it is the bodies'"'"', not the hinge'"'"'s. Leaves: blocks a gap wide and high, nothing taken out."
     print ""
     print "| geometry (mm) | FE Kt (rigid bodies) | notch: elasticity | error |"
     print "|---|---|---|---|"
@@ -209,10 +213,15 @@ rotation() { # rotation NAME PLUGIN PARAMS KIND ARGS...
       awk '{ for (i = 1; i < NF; ++i) if ($i == "T_fe") print $(i + 1) }') ||
       exit 1
     k2=$(grep "^$name $bodies refine 4 " "$csv" | kfe)
+    cb=$(grep "^$name $bodies refine 4 " "$csv" |
+      awk '{ for (i = 1; i < NF; ++i) if ($i == "C_blank") print $(i + 1) }')
     case_entry large $plugin "$params" \
       "notch: elasticity, junctions: $bodies, section: plane_stress" |
-      scene_run 1 30 30 torque || exit 1
-    tz=$(sed -n 3p "$out/fe/run/large.csv" | cut -d, -f2)
+      scene_run 1 30 30 "torque, stiffness" || exit 1
+    # a one-piece notch's blocks take T C_blank of the 30 deg: flexzoo's
+    # torque where the hinge has turned by the rest (to first order)
+    tz=$(sed -n 3p "$out/fe/run/large.csv" |
+      awk -F, -v cb="${cb:-0}" '{ print $2 / (1 + $3 * cb) }')
     echo "$name,$bodies,$k3,$t3,$k2,$tz" >>"$large"
   done
 }
