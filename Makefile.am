@@ -223,9 +223,10 @@ INTERNAL_LDADD = libflexzoo_core.la $(GSL_LIBS) $(YAML_LIBS) $(LTDL_LIBS) \
 
 check_PROGRAMS += tests/unit/t-bspline tests/unit/t-energy-fd \
 	tests/unit/t-numfmt tests/unit/t-quantity tests/unit/t-directional \
-	tests/unit/t-modal tests/unit/t-sha256 \
+	tests/unit/t-modal tests/unit/t-sha256 tests/unit/t-strip2d \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 tests_unit_t_numfmt_LDADD = $(INTERNAL_LDADD)
+tests_unit_t_strip2d_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_quantity_LDADD = $(TEST_LDADD)
 tests_unit_t_directional_LDADD = $(INTERNAL_LDADD)
 tests_unit_t_modal_LDADD = $(TEST_LDADD)
@@ -237,7 +238,7 @@ tests_exact_t_single_beam_LDADD = $(TEST_LDADD)
 tests_exact_t_cross_convergence_LDADD = $(TEST_LDADD)
 TESTS += tests/unit/t-bspline tests/unit/t-energy-fd tests/unit/t-numfmt \
 	tests/unit/t-quantity tests/unit/t-directional tests/unit/t-modal \
-	tests/unit/t-sha256 \
+	tests/unit/t-sha256 tests/unit/t-strip2d \
 	tests/exact/t-single-beam tests/exact/t-cross-convergence
 check_PROGRAMS += tests/exact/t-invariants tests/dynamic/t-dynamic \
 	tests/stress/t-stress

@@ -56,9 +56,9 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
                         "joined leaves must cross inside the gap (crossing "
                         "strictly between 0 and 1, not %g)",
                         lam);
-  if ((ip = fz_leaf_add(b, api, &P, eP, err)) < 0)
+  if ((ip = fz_leaf_add(b, api, &P, eP, fz_vertical_face, err)) < 0)
     return ip;
-  if ((iq = fz_leaf_add(b, api, &Q, eQ, err)) < 0)
+  if ((iq = fz_leaf_add(b, api, &Q, eQ, fz_vertical_face, err)) < 0)
     return iq;
   if (p[P_WP] != 1.0 || p[P_WQ] != 1.0) {
     if (!FZ_API_HAS(api, set_depth_factor))

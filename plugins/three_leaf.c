@@ -32,7 +32,7 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
     const double edge[2] = {-ey, ex}; /* orthogonal to the leaf */
     const fz_spline_spec s = {{c - h * ex, -h * ey}, {c + h * ex, h * ey},
                               NULL, p[P_T], labels[k]};
-    const int i = fz_leaf_add(b, api, &s, edge, err);
+    const int i = fz_leaf_add(b, api, &s, edge, NULL, err);
     if (i < 0)
       return i;
   }

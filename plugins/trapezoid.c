@@ -48,9 +48,9 @@ static int build(fz_builder *b, const fz_builder_api *api, const double *p,
   /* The virtual centre: where the leaves' lines meet, on the axis. */
   pivot[0] = x1 + gap * w1 / (w1 - w2);
   pivot[1] = 0.0;
-  if ((ip = fz_leaf_add(b, api, &P, eP, err)) < 0)
+  if ((ip = fz_leaf_add(b, api, &P, eP, fz_vertical_face, err)) < 0)
     return ip;
-  if ((iq = fz_leaf_add(b, api, &Q, eQ, err)) < 0)
+  if ((iq = fz_leaf_add(b, api, &Q, eQ, fz_vertical_face, err)) < 0)
     return iq;
   if ((rc = api->set_reference_point(b, ref, origin, err)) < 0 ||
       (rc = api->set_pivot(b, pivot, err)) < 0)

@@ -34,7 +34,7 @@ extern "C" {
 /** ABI major version: a change here is incompatible. */
 #define FZ_PLUGIN_ABI_MAJOR 1
 /** ABI minor version: grows when fields are appended. */
-#define FZ_PLUGIN_ABI_MINOR 2
+#define FZ_PLUGIN_ABI_MINOR 3
 /** Name of the one symbol every hinge module exports. */
 #define FZ_PLUGIN_SYMBOL "fz_hinge_plugin_v1"
 
@@ -248,6 +248,20 @@ typedef struct fz_builder_api {
    * orthogonal to the end tangents). The reference shape is stress-free.
    */
   int (*set_arc)(fz_builder *b, int spline, double sweep, fz_error *err);
+
+  /* ---- ABI 1.3: check with FZ_API_HAS first ---- */
+
+  /**
+   * The direction @p face (reference configuration, any length) of the
+   * body's surface where end @p end of spline @p spline is clamped (clamp
+   * first), when the beam does not meet it at right angles: a cross's
+   * leaves meet the bodies' vertical faces at 45 deg. Only `junctions:
+   * elastic` uses it: a strip meeting its body obliquely has a shorter root
+   * (0.10 t at 45 deg against 0.42 t at right angles; model.c). Without it
+   * the face is taken along the clamp's edge vector (a normal root).
+   */
+  int (*set_clamp_face)(fz_builder *b, int spline, int end,
+                        const double face[2], fz_error *err);
 } fz_builder_api;
 
 /**

@@ -788,10 +788,11 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->sweep = sweep;
   if (sweep != 0.0) /* the arc over the chord: L = chord (sweep/2) / sin */
     bm->L *= 0.5 * fabs(sweep) / sin(0.5 * fabs(sweep));
-  if ((sh->ext[0] > 0.0 || sh->ext[1] > 0.0) && bm->L > 0.0 &&
+  if ((sh->ext[0] != 0.0 || sh->ext[1] != 0.0) && bm->L > 0.0 &&
       isfinite(bm->L)) {
     /* Extended along its own line or arc: the new ends at fractions
-     * -ext0/L and 1 + ext1/L of the old, the arc turning by as much more. */
+     * -ext0/L and 1 + ext1/L of the old, the arc turning by as much more
+     * (shortened where an extension is negative: an oblique root). */
     const double L0 = bm->L;
     double a[2], b[2], t[2];
     fz_beam_exact_point(bm, -sh->ext[0] / L0, a, t);

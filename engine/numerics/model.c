@@ -26,6 +26,8 @@
 typedef struct clamp_rec {
   int spline, end, body;
   double edge[2];
+  int has_face;   /* set_clamp_face: the body's surface there, */
+  double face[2]; /* not along edge (an oblique root) */
 } clamp_rec;
 
 /* A declared feature of a spline's thickness law (add_breakpoint). */
@@ -121,7 +123,8 @@ static int b_clamp(fz_builder *b, int spline, int end, int body,
     if (b->clamps[i].spline == spline && b->clamps[i].end == end)
       return fz_error_set(err, -1, "clamp: spline %s end %d clamped twice",
                           b->labels[spline], end);
-  b->clamps[b->nclamps++] = (clamp_rec){spline, end, body, {edge[0], edge[1]}};
+  b->clamps[b->nclamps++] =
+      (clamp_rec){spline, end, body, {edge[0], edge[1]}, 0, {0.0, 0.0}};
   return 0;
 }
 
@@ -257,6 +260,24 @@ static int b_set_arc(fz_builder *b, int spline, double sweep, fz_error *err) {
   return 0;
 }
 
+static int b_set_clamp_face(fz_builder *b, int spline, int end,
+                            const double face[2], fz_error *err) {
+  if (!face || !(hypot(face[0], face[1]) > 0.0) || !isfinite(face[0]) ||
+      !isfinite(face[1]))
+    return fz_error_set(err, -1, "set_clamp_face: face vector must be non-zero");
+  for (int i = 0; i < b->nclamps; ++i)
+    if (b->clamps[i].spline == spline && b->clamps[i].end == end) {
+      b->clamps[i].has_face = 1;
+      b->clamps[i].face[0] = face[0];
+      b->clamps[i].face[1] = face[1];
+      return 0;
+    }
+  return fz_error_set(err, -1,
+                      "set_clamp_face: spline %d end %d is not clamped (clamp "
+                      "it first)",
+                      spline, end);
+}
+
 static const fz_builder_api builder_api = {
     sizeof(fz_builder_api),
     FZ_PLUGIN_ABI_MINOR,
@@ -270,6 +291,7 @@ static const fz_builder_api builder_api = {
     b_set_thickness_law,
     b_add_body,
     b_set_arc,
+    b_set_clamp_face,
 };
 
 /* ---- assembly ---------------------------------------------------------- */
@@ -413,9 +435,50 @@ static double blank_root(const fz_builder *b, const fz_model *m, int i, int e,
          T;
 }
 
+/* The root length, in thicknesses, of a strip of constant thickness built
+ * into a body whose face it meets obliquely: tan g = |t . f| / |t x f|, g
+ * the angle between the beam and the face's normal (0: a normal root, the
+ * leaf's FZ_ROOT_LENGTH). From our plane-stress FE of a two-flexure cross
+ * in one piece with its bodies (tests/bench/fe/hinge2d cross, HINGE2D_ANGLE
+ * 15 to 60 deg; the root is the extension per end that gives the FE's
+ * 2 EI / (L + 2 root)), linear in tan g between the measured points and
+ * held beyond them. Negative: the strip's free length ends before its centre
+ * line meets the face (the acute corner's wedge holds it). */
+static double oblique_root(double tan_g) {
+  static const double tg[] = {0.0, 0.2679, 0.5774, 1.0, 1.7321},
+                      root[] = {FZ_ROOT_LENGTH, 0.377, 0.284, 0.101, -0.258};
+  const int n = (int)(sizeof tg / sizeof tg[0]);
+  if (!(tan_g < tg[n - 1]))
+    return root[n - 1];
+  for (int k = 1; k < n; ++k)
+    if (tan_g <= tg[k])
+      return root[k - 1] + (root[k] - root[k - 1]) * (tan_g - tg[k - 1]) /
+                               (tg[k] - tg[k - 1]);
+  return root[n - 1];
+}
+
+/* tan of the angle between end e of spline i (its tangent there) and the
+ * normal of clamp cl's face; 0 without a declared face. */
+static double clamp_obliquity(const fz_builder *b, int i, int e,
+                              const clamp_rec *cl) {
+  const fz_spline_spec *s = &b->specs[i];
+  const double dx = s->b[0] - s->a[0], dy = s->b[1] - s->a[1],
+               turn = (e ? 0.5 : -0.5) * b->sweep[i];
+  const double tx = dx * cos(turn) - dy * sin(turn),
+               ty = dx * sin(turn) + dy * cos(turn);
+  double along, across;
+  if (!cl->has_face)
+    return 0.0;
+  along = fabs(tx * cl->face[0] + ty * cl->face[1]);
+  across = fabs(tx * cl->face[1] - ty * cl->face[0]);
+  return across > 0.0 ? along / across : HUGE_VAL;
+}
+
 /* Elastic junctions: each end of spline i clamped to a body is extended
  * into it by FZ_ROOT_LENGTH times its thickness there (ext[i][0], [1]),
- * by the blank's root length (blank_root) where the law is not flat;
+ * by the oblique root (oblique_root) where it meets a declared face
+ * obliquely (shortened where that is negative), by the blank's root
+ * length (blank_root) where the law is not flat;
  * the joins' and breakpoints' fractions are remapped to the longer beam,
  * a law that is not flat at a lengthened end gets a slope break there,
  * and an arc's clamp edges turn with its end tangents (rot). */
@@ -432,7 +495,7 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
         const int e = b->clamps[k].end == FZ_END;
         const double t = law_at(b, m, i, e ? L0 : 0.0, L0),
                      tn = law_at(b, m, i, e ? L0 * (1 - 1e-6) : 1e-6 * L0, L0);
-        double root = FZ_ROOT_LENGTH;
+        double root = oblique_root(clamp_obliquity(b, i, e, &b->clamps[k]));
         if (!(isfinite(t) && t > 0.0))
           return -1; /* (the beam's own check names it) */
         if (fabs(tn - t) > 1e-12 * t) {
@@ -442,6 +505,8 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
         }
         ext[i][e] = root * t;
       }
+    if (ext[i][0] + ext[i][1] < -0.5 * L0) /* a stub at grazing faces */
+      ext[i][0] = ext[i][1] = 0.0;
     if (ext[i][0] == 0.0 && ext[i][1] == 0.0)
       continue;
     L1 = L0 + ext[i][0] + ext[i][1];
@@ -450,13 +515,14 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
     for (int k = 0; k < b->njoins; ++k) {
       join_rec *j = &b->joins[k];
       if (j->s1 == i)
-        j->at1 = (ext[i][0] + j->at1 * L0) / L1;
+        j->at1 = fmin(1.0, fmax(0.0, (ext[i][0] + j->at1 * L0) / L1));
       if (j->s2 == i)
-        j->at2 = (ext[i][0] + j->at2 * L0) / L1;
+        j->at2 = fmin(1.0, fmax(0.0, (ext[i][0] + j->at2 * L0) / L1));
     }
     for (int k = 0; k < b->nfeatures; ++k)
       if (b->features[k].spline == i)
-        b->features[k].at = (ext[i][0] + b->features[k].at * L0) / L1;
+        b->features[k].at =
+            fmin(1.0, fmax(0.0, (ext[i][0] + b->features[k].at * L0) / L1));
     for (int e = 0; e < 2; ++e) {
       const double s0 = e ? L0 : 0.0, h = 1e-6 * L0 * (e ? -1.0 : 1.0);
       const double t0 = law_at(b, m, i, s0, L0),
@@ -904,8 +970,9 @@ void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
   *f0 = 0.0;
   *f1 = 1.0;
   if (bm->law_len > 0.0 && bm->L > 0.0) {
-    *f0 = bm->law_off / bm->L;
-    *f1 = (bm->law_off + bm->law_len) / bm->L;
+    /* (within the beam: an oblique root shortens it inside the law) */
+    *f0 = fmax(0.0, bm->law_off / bm->L);
+    *f1 = fmin(1.0, (bm->law_off + bm->law_len) / bm->L);
   }
 }
 

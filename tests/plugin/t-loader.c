@@ -106,14 +106,16 @@ static void test_check(void) {
   refused(&t, "ABI major 0, this flexzoo supports 1", "ABI major 0");
   t = good_type();
   t.abi_minor = 7;
-  refused(&t, "needs ABI 1.7, this flexzoo provides 1.2", "ABI minor 7");
-  t.abi_minor = 3;
-  refused(&t, "needs ABI 1.3, this flexzoo provides 1.2", "ABI minor 3");
+  refused(&t, "needs ABI 1.7, this flexzoo provides 1.3", "ABI minor 7");
+  t.abi_minor = 4;
+  refused(&t, "needs ABI 1.4, this flexzoo provides 1.3", "ABI minor 4");
   t.abi_minor = 0;
   accepted(&t, "a module of ABI 1.0 (built before breakpoints)");
   t.abi_minor = 1;
   accepted(&t, "a module of ABI 1.1 (built before depth factors and user "
                "data)");
+  t.abi_minor = 2;
+  accepted(&t, "a module of ABI 1.2 (built before clamp faces)");
 
   t = good_type();
   t.size = 8;
@@ -239,7 +241,7 @@ typedef struct broken_case {
 
 static const broken_case cases[] = {
     {"bad_params", "parameter 'ratio': default 7.25 outside [0.1, 4]"},
-    {"newer_minor", "needs ABI 1.7, this flexzoo provides 1.2"},
+    {"newer_minor", "needs ABI 1.7, this flexzoo provides 1.3"},
     {"no_symbol", "no symbol fz_hinge_plugin_v1 (not a flexzoo hinge plugin?)"},
     {"null_build", "missing required field 'build'"},
     {"tiny", "descriptor too small (8 bytes, need at least"},

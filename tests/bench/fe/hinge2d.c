@@ -14,7 +14,8 @@
  *
  * bodies: rigid (the ends clamped in rigid bodies) or elastic (one piece:
  * blocks of the hinge's material, a gap wide, the notch's blank or the
- * gap high for the leaf, their far faces clamped or driven). refine
+ * gap high for the leaf, twice the gap high for the cross, their far faces
+ * clamped or driven). refine
  * (default 1) divides every element size. Plane stress exactly: CPE8 with
  * E' = E (1 + 2 nu) / (1 + nu)^2 and nu' = nu / (1 + nu) (ccx's CPS8 are
  * a layer of bricks, too stiff). Body 1's far face is fixed, body 2's
@@ -157,6 +158,7 @@ typedef struct geo {
   double R, t, L, H; /* half-length of the profile (R for the notches,
                         L/2 for a fillet), neck; leaf length; body height */
   double a, b;       /* elliptical semi-axes; fillet: b = its radius */
+  double slope;      /* the cross: tan of its strips' angle to the x axis */
 } geo;
 
 /* Half-height of the profile at x (|x| <= R): circle, ellipse, or a flat
@@ -341,13 +343,16 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
 static double y_notch(double x, double eta, const void *ctx) {
   return eta * notch_h(ctx, x);
 }
-/* The two-flexure cross's strips, rising and falling at 45 deg between
- * vertical end faces: thickness t across the axis, H = t sqrt 2 upright. */
+/* The two-flexure cross's strips, rising and falling at +-beta (45 deg
+ * unless HINGE2D_ANGLE) between vertical end faces: thickness t across the
+ * axis, H = t / cos beta upright. */
 static double y_rising(double x, double eta, const void *ctx) {
-  return x + eta * ((const geo *)ctx)->H * 0.5;
+  const geo *g = ctx;
+  return g->slope * x + eta * g->H * 0.5;
 }
 static double y_falling(double x, double eta, const void *ctx) {
-  return -x + eta * ((const geo *)ctx)->H * 0.5;
+  const geo *g = ctx;
+  return -g->slope * x + eta * g->H * 0.5;
 }
 
 static double y_flat(double x, double eta, const void *ctx) {
@@ -452,10 +457,6 @@ int main(int argc, char **argv) {
             "rigid|elastic [refine] [nu]\n");
     return 2;
   }
-  if (g.kind == K_CROSS && strcmp(argv[2 + np], "rigid") != 0) {
-    fprintf(stderr, "hinge2d: the cross has rigid bodies only\n");
-    return 2;
-  }
   at = 2 + np;
   elastic = strcmp(argv[at], "elastic") == 0;
   refine = argc > at + 1 ? atoi(argv[at + 1]) : 1;
@@ -504,9 +505,12 @@ int main(int argc, char **argv) {
     /* Two strips that overlap without touching (the two-flexure cross's
      * leaves lie in planes of their own): the falling one's stations are
      * shifted by a hair so that no node of one meets a node of the other. */
-    const double step = g.t / (2.0 * refine);
+    const double beta = (getenv("HINGE2D_ANGLE") ? atof(getenv("HINGE2D_ANGLE"))
+                                                 : 45.0) * M_PI / 180.0;
+    const double step = g.t * cos(beta) / (2.0 * refine);
     const int nx = stations(-0.5 * g.L, 0.5 * g.L, step, 1.0, step, xs, 20000);
-    g.H = g.t * sqrt(2.0);
+    g.slope = tan(beta);
+    g.H = g.t / cos(beta);
     block(&m, nx, ny, xs, y_rising, etas, &g);
     for (int i = 1; i < 2 * nx; ++i)
       xs[i] += 1e-4 * step;
@@ -514,6 +518,36 @@ int main(int argc, char **argv) {
     xl = -0.5 * g.L;
     xr = 0.5 * g.L;
     k_beam = NAN; /* flexzoo's two-flexure-cross is the reference */
+    if (elastic) {
+      /* Blocks G wide and 2 G high whose faces take the strips' ends (at y
+       * = +-G/2, H upright): rows graded from the strips outward and
+       * towards the middle, the strips' own rows where they meet. */
+      const double c = 0.5 * g.L, h2 = 0.5 * g.H, W = g.L;
+      const double Hb = 2.0 * (c * g.slope + c + h2);
+      double up[2000], mid[2000], yb[8000];
+      int nyb = 0, nu_, nm, nb;
+      geo gb = g;
+      const double ye = c * g.slope; /* the strips' ends' centres: +-ye */
+      nu_ = stations(ye + h2, 0.5 * Hb, g.H / ny, 1.25, Hb / 8, up, 2000);
+      nm = stations(-ye + h2, 0.0, g.H / ny, 1.25, Hb / 8, mid, 2000);
+      for (int j = 2 * nu_; j > 0; --j)
+        yb[nyb++] = -up[j];
+      for (int j = 0; j < 2 * ny; ++j)
+        yb[nyb++] = -ye + h2 * etas[j];
+      for (int j = 0; j < 2 * nm; ++j)
+        yb[nyb++] = mid[j];
+      for (int j = 2 * nm; j > 0; --j)
+        yb[nyb++] = -mid[j];
+      for (int j = 0; j <= 2 * ny; ++j)
+        yb[nyb++] = ye + h2 * etas[j];
+      for (int j = 1; j <= 2 * nu_; ++j)
+        yb[nyb++] = up[j];
+      gb.H = 2.0; /* y_flat(eta) = eta: the rows are the y themselves */
+      nb = stations(c, c + W, g.t / (2.0 * refine), 1.2, W / 8, xs, 20000);
+      block_and_mirror(&m, nb, (nyb - 1) / 2, xs, y_flat, yb, &gb);
+      xl = -c - W;
+      xr = c + W;
+    }
   } else if (g.kind != K_LEAF) {
     int nx;
     nx = notch_stations(&g, 0.5 / refine, xs, 20000);
