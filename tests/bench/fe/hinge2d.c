@@ -11,6 +11,7 @@
  *   hinge2d fillet L t r BODIES [refine] [nu]      a leaf with fillets r
  *   hinge2d parabolic L t H BODIES [refine] [nu]   parabolic cuts, neck t,
  *                                                  blank H (Lobontiu's)
+ *   hinge2d hyperbolic L t H BODIES [refine] [nu]  hyperbolic cuts, alike
  *
  * bodies: rigid (the ends clamped in rigid bodies) or elastic (one piece:
  * blocks of the hinge's material, a gap wide, the notch's blank or the
@@ -151,7 +152,15 @@ static void merge(mesh *m, double tol) {
 
 /* ---- geometry --------------------------------------------------------- */
 
-enum { K_LEAF, K_CIRCULAR, K_ELLIPTICAL, K_FILLET, K_PARABOLIC, K_CROSS };
+enum {
+  K_LEAF,
+  K_CIRCULAR,
+  K_ELLIPTICAL,
+  K_FILLET,
+  K_PARABOLIC,
+  K_CROSS,
+  K_HYPERBOLIC
+};
 
 typedef struct geo {
   int kind;
@@ -173,6 +182,9 @@ static double notch_h(const geo *g, double x) {
   case K_PARABOLIC: /* from t at the neck to the blank b at the bodies */
     u = x / g->R;
     return 0.5 * g->t + 0.5 * (g->b - g->t) * u * u;
+  case K_HYPERBOLIC: /* t^2 = neck^2 + (blank^2 - neck^2) u^2 */
+    u = x / g->R;
+    return 0.5 * sqrt(g->t * g->t + (g->b * g->b - g->t * g->t) * u * u);
   case K_FILLET:
     u = g->R - fabs(x); /* distance from the body */
     if (u >= g->b)
@@ -445,15 +457,18 @@ int main(int argc, char **argv) {
            : strcmp(kind, "elliptical") == 0 ? K_ELLIPTICAL
            : strcmp(kind, "fillet") == 0     ? K_FILLET
            : strcmp(kind, "parabolic") == 0  ? K_PARABOLIC
+           : strcmp(kind, "hyperbolic") == 0 ? K_HYPERBOLIC
            : strcmp(kind, "cross") == 0      ? K_CROSS
                                              : -1;
-  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET || g.kind == K_PARABOLIC
+  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET ||
+               g.kind == K_PARABOLIC || g.kind == K_HYPERBOLIC
            ? 3
            : 2;
   if (g.kind < 0 || argc < 3 + np) {
     fprintf(stderr,
             "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
-            "fillet L t r | parabolic L t H | cross G t,  then "
+            "fillet L t r | parabolic L t H | hyperbolic L t H | cross G t,  "
+            "then "
             "rigid|elastic [refine] [nu]\n");
     return 2;
   }
@@ -486,6 +501,7 @@ int main(int argc, char **argv) {
     snprintf(shape, sizeof shape, "a %g b %g t %g", g.a, g.b, g.t);
     break;
   case K_PARABOLIC:
+  case K_HYPERBOLIC:
     g.R = 0.5 * atof(argv[2]);
     g.t = atof(argv[3]);
     g.b = atof(argv[4]);

@@ -7,6 +7,8 @@
 #
 #   run-fe.sh RESULTS_DIR        (make bench-fe; about 10 minutes)
 #
+# The crosses (last table): rigid bodies and one piece, at 15 to 60 deg.
+#
 # Then the depth: the same 2-D meshes (refinement 1) extruded into C3D20
 # bricks (HINGE2D_DEPTH, symmetric about the mid-plane) at depths 0.3 to
 # 100 mm, their stiffness per unit depth over the plane-stress mesh's,
@@ -114,6 +116,11 @@ for lth in "20 1 5" "20 1 11" "10 1 11" "10 2 12"; do # t/rho 0.04 .. 0.8,
   set -- $lth                                        # not calibrated on
   fe parabolic $1 $2 $3
   flexzoo "parabolic L $1 t $2 H $3" parabolic "gap: $1, neck: $2, blank: $3" $2
+done
+for lth in "20 1 5" "10 1 5" "20 1 11" "20 2 12"; do # t/rho 0.12 .. 0.7,
+  set -- $lth                                         # a zoo plugin's law
+  fe hyperbolic $1 $2 $3
+  flexzoo "hyperbolic L $1 t $2 H $3" hyperbolic "gap: $1, neck: $2, blank: $3" $2
 done
 for L in 40 20 10 4; do # t/L 0.025 .. 0.25
   fe leaf $L 1
@@ -237,18 +244,40 @@ rotation "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
     printf "| %s | %s | %.5f | %.6g | %.6g | %+.2f %% |\n", $1, $2, r, T, $6, 100 * ($6 / T - 1)
   }' "$large"
 } >>"$out/fe.md"
-# The two-flexure cross, rigid bodies: two strips at +-45 deg between the
-# bodies' vertical faces, overlapping without touching (refinement 4).
+# Crosses: two strips at +-beta between the bodies' vertical faces,
+# overlapping without touching (refinement 4), rigid bodies and one piece
+# (blocks a gap wide and twice the gap high): the two-flexure cross (45 deg)
+# and the cross-spring at other angles, against flexzoo's paper model and
+# its oblique elastic junctions (the angles 15, 30, 45 and 60 deg at gap 20
+# are oblique_root's calibration, in model.c; gap 50 and 37.5, 52.5 deg at
+# gap 30 are not).
+cross_row() { # cross_row BETA GAP PLUGIN PARAMS
+  kr=$(HINGE2D_ANGLE=$1 HINGE2D_DIR=$out/fe "$HINGE2D" cross $2 1 rigid 4 0.3 |
+    kfe) || exit 1
+  ke=$(HINGE2D_ANGLE=$1 HINGE2D_DIR=$out/fe "$HINGE2D" cross $2 1 elastic 4 \
+    0.3 | kfe) || exit 1
+  {
+    case_entry paper $3 "$4" "$PAPER"
+    case_entry real $3 "$4" \
+      "notch: beam, junctions: elastic, section: plane_stress"
+  } | scene_run 1 0.01 0.01 stiffness || exit 1
+  kp=$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)
+  kz=$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)
+  awk -v b=$1 -v g=$2 -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
+    printf "| %g° | gap %g, t 1 | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
+      b, g, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
+}
 {
   echo ""
-  echo "| two-flexure cross (mm) | FE k, rigid bodies | flexzoo, junctions: rigid | error |"
-  echo "|---|---|---|---|"
-  for G in 20 50; do
-    kx=$(HINGE2D_DIR=$out/fe "$HINGE2D" cross $G 1 rigid 4 0.3 | kfe) || exit 1
-    case_entry cross two-flexure-cross "gap: $G, thickness: 1" "$PAPER" |
-      scene_run 1 0.01 0.01 stiffness || exit 1
-    kz=$(sed -n 2p "$out/fe/run/cross.csv" | cut -d, -f2)
-    awk -v g=$G -v a=$kx -v b=$kz 'BEGIN { printf "| gap %g, t 1 | %.6g | %.6g | %+.2f %% |\n", g, a, b, 100 * (b / a - 1) }'
+  echo "| cross, β | geometry (mm) | FE k, rigid bodies | FE k, one piece | paper model vs rigid | paper model vs one piece | junctions: elastic vs one piece |"
+  echo "|---|---|---|---|---|---|---|"
+  cross_row 45 20 two-flexure-cross "gap: 20, thickness: 1"
+  cross_row 45 50 two-flexure-cross "gap: 50, thickness: 1"
+  for b in 15 30 60; do
+    cross_row $b 20 cross-spring \
+      "gap: 20, thickness: 1, crossing: 0.5, angle: $((2 * b))"
   done
+  cross_row 37.5 30 cross-spring "gap: 30, thickness: 1, crossing: 0.5, angle: 75"
+  cross_row 52.5 30 cross-spring "gap: 30, thickness: 1, crossing: 0.5, angle: 105"
 } >>"$out/fe.md"
 cat "$out/fe.md"
