@@ -311,7 +311,7 @@ static int cmd_describe(const options *o) {
   {
     /* What the model keys do to any hinge, and where they were validated
      * (RESULTS.md "Issue 19"). */
-    char text[1024];
+    char text[1536];
     snprintf(text, sizeof text,
              "notch: elasticity (the paper: beam) corrects the bending "
              "stiffness where the thickness varies: the thickness law's "
@@ -319,10 +319,14 @@ static int cmd_describe(const options *o) {
              "plane-stress 2-D solution of the law's strip between rigid "
              "bodies sets its total; validated against 2-D plane-stress FE "
              "within 0.1 %% for necks with t/rho <= %g (rho the profile's "
-             "root radius) and fillets with t/r <= 2; a run warns beyond "
+             "root radius) and fillets with t/r <= 1; a run warns beyond "
              "t/rho = %g. junctions: elastic (the paper: "
-             "rigid) gives every clamped end %g t of root length (leaves "
-             "within 0.4 %% of FE up to t/L = 0.25). section: plane_strain "
+             "rigid) gives every clamped end a root length: %g t for a leaf "
+             "built into its body at right angles (within 0.4 %% of FE up "
+             "to t/L = 0.25), less where the plugin declares a face the "
+             "leaf meets obliquely (0.10 t at 45 deg; crosses within 0.3 "
+             "%%), a notch's or fillet's end its blank's, from 2-D strips "
+             "(one piece within 0.6 %% to t/rho = 1). section: plane_strain "
              "(the paper: plane_stress) takes E / (1 - nu^2); auto the "
              "modulus between, from the depth over the compliant length "
              "(within 1 %% of 3-D FE from 0.03 to 40 times it).",

@@ -96,9 +96,9 @@ typedef struct fz_param {
    * which works in rad).
    */
   const char *unit;
-  double def;       /**< default: the paper's value */
-  double min, max;  /**< valid closed range */
-  const char *doc;  /**< one sentence */
+  double def;      /**< default: the paper's value */
+  double min, max; /**< valid closed range */
+  const char *doc; /**< one sentence */
 } fz_param;
 
 /**
@@ -223,9 +223,8 @@ typedef struct fz_builder_api {
    * built in other threads at the same time. @p size 0 hands the law
    * @p user itself, which must then outlive every model (static data).
    */
-  int (*set_thickness_law)(fz_builder *b, int spline,
-                           fz_thickness_data_fn law, const void *user,
-                           size_t size, fz_error *err);
+  int (*set_thickness_law)(fz_builder *b, int spline, fz_thickness_data_fn law,
+                           const void *user, size_t size, fz_error *err);
 
   /**
    * An intermediate rigid body, free in the plane, for compound hinges:

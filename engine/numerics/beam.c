@@ -74,7 +74,8 @@ double fz_beam_thickness(const fz_beam *bm, double s0) {
 
 double fz_notch_factor(double h, double dh, double d2h, double nu) {
   const double s2 = dh * dh, S = s2 / (1.0 + FZ_NOTCH_SLOPE_SAT * s2),
-               K0 = h * d2h / (1.0 + s2), K = K0 / (1.0 + fabs(K0) / NOTCH_K_CAP);
+               K0 = h * d2h / (1.0 + s2),
+               K = K0 / (1.0 + fabs(K0) / NOTCH_K_CAP);
   const double X = (1.2 + 0.8 * nu) * S - 0.4 * nu * K,
                z = (X + 0.5) / NOTCH_FLOOR_WIDTH;
   /* 1 + X, bounded below by 1/2 smoothly (a softplus): only a surface
@@ -173,8 +174,7 @@ void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
  * units). */
 static double bending_stiffness(const fz_beam *bm, double s0) {
   const double t = fz_beam_thickness(bm, s0);
-  return bm->E * bm->depth * t * t * t /
-         (12.0 * fz_beam_notch_factor(bm, s0));
+  return bm->E * bm->depth * t * t * t / (12.0 * fz_beam_notch_factor(bm, s0));
 }
 
 static double strip_law(double x, const void *bm) {
@@ -190,8 +190,7 @@ static double compliance_density(double s0, void *bm) {
 static int law_varies(const fz_beam *bm, double a, double b) {
   const double t0 = fz_beam_thickness(bm, 0.5 * (a + b));
   for (int k = 1; k < 8; ++k)
-    if (fabs(fz_beam_thickness(bm, a + (b - a) * k / 8.0) - t0) >
-        1e-13 * t0)
+    if (fabs(fz_beam_thickness(bm, a + (b - a) * k / 8.0) - t0) > 1e-13 * t0)
       return 1;
   return 0;
 }
@@ -232,9 +231,8 @@ static void notch_calibrate(fz_beam *bm) {
       goto done;
     }
   }
-  if (c_var > 0.0 &&
-      fz_strip2d_compliance(strip_law, bm, cuts, n, bm->notch_nu, 1, &c2d) ==
-          0) {
+  if (c_var > 0.0 && fz_strip2d_compliance(strip_law, bm, cuts, n, bm->notch_nu,
+                                           1, &c2d) == 0) {
     mu = (c2d - c_const) / c_var;
     if (mu > 0.2 && mu < 5.0)
       bm->notch_scale = mu;
@@ -244,17 +242,21 @@ done:
   free(cuts);
 }
 
-void fz_beam_calibrate_notch(fz_beam *bm, double nu) {
+double fz_beam_calibrate_notch(fz_beam *bm, double nu, double scale) {
   if (!bm->notch)
-    return;
+    return 1.0;
   bm->notch_nu = nu;
-  notch_calibrate(bm);
+  if (isnan(scale))
+    notch_calibrate(bm);
+  else
+    bm->notch_scale = scale;
   for (int k = 0; k < bm->ngauss; ++k)
     if (!bm->gp[k].membrane_only)
       bm->gp[k].EI = bending_stiffness(bm, bm->gp[k].s0);
   for (int k = 0; k < bm->nsamples; ++k)
     fz_beam_notch_at(bm, bm->samples[k].s0, &bm->samples[k].F,
                      &bm->samples[k].kt);
+  return bm->notch_scale;
 }
 
 /* Reference fraction sigma(u) = sum N_i(u) xi_i and its derivative. */

@@ -38,12 +38,12 @@ typedef struct fz_beam {
   /* Elastic junctions: the law is evaluated at s0 - law_off, kept within
    * [0, law_len], its own length (0: no extension, s0 and L as they are). */
   double law_off, law_len;
-  int notch;       /* EI = E d t^3 / (12 F), F = fz_beam_notch_factor */
-  double notch_nu; /* the in-plane Poisson's ratio F takes */
+  int notch;          /* EI = E d t^3 / (12 F), F = fz_beam_notch_factor */
+  double notch_nu;    /* the in-plane Poisson's ratio F takes */
   double notch_scale; /* F's factor where the law varies: the 2-D strip's
                          compliance over the local factor's (1: none) */
-  double *cuts;    /* s0 (mm) of the law's breaks, ends included, sorted:
-                      F's differences stay within one piece */
+  double *cuts;       /* s0 (mm) of the law's breaks, ends included, sorted:
+                         F's differences stay within one piece */
   int ncuts;
   char label[16];
   fz_thickness_fn thickness; /* NULL: constant */
@@ -156,9 +156,11 @@ double fz_notch_kt(double h, double dh, double d2h);
  * pieces is scaled so that the beam's compliance over the law's extent,
  * between rigid bodies, is that of the plane-stress strip of its profile
  * (fz_strip2d_compliance); then the bending stiffness of the Gauss points
- * and the samples' factors are rebuilt. The model calls it once per beam;
- * until then the scale is 1 (the local factor alone). */
-void fz_beam_calibrate_notch(fz_beam *bm, double nu);
+ * and the samples' factors are rebuilt. A finite @p scale (a previous
+ * call's, for the same law and nu) is taken as it is, without the strip.
+ * Returns the scale (1 when off). The model calls it once per beam; until
+ * then the scale is 1 (the local factor alone). */
+double fz_beam_calibrate_notch(fz_beam *bm, double nu, double scale);
 
 /** Both notch factors of the law at s0 (mm), from one evaluation of its
  * geometry: @p F (fz_notch_factor) and @p kt (fz_notch_kt); 1 and 1 when

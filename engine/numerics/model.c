@@ -12,8 +12,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "kkt.h"
-#include "strip2d.h"
 #include "model_internal.h"
+#include "strip2d.h"
 #include "util/error_util.h"
 
 #define MAX_SPLINES 16
@@ -264,7 +264,8 @@ static int b_set_clamp_face(fz_builder *b, int spline, int end,
                             const double face[2], fz_error *err) {
   if (!face || !(hypot(face[0], face[1]) > 0.0) || !isfinite(face[0]) ||
       !isfinite(face[1]))
-    return fz_error_set(err, -1, "set_clamp_face: face vector must be non-zero");
+    return fz_error_set(err, -1,
+                        "set_clamp_face: face vector must be non-zero");
   for (int i = 0; i < b->nclamps; ++i)
     if (b->clamps[i].spline == spline && b->clamps[i].end == end) {
       b->clamps[i].has_face = 1;
@@ -381,9 +382,69 @@ typedef struct {
 
 static double blank_law_at(double x, const void *ctx) {
   const blank_law *r = ctx;
-  return x <= 0.0    ? r->t0
+  return x <= 0.0     ? r->t0
          : x >= r->L0 ? r->t1
                       : law_at(r->b, r->m, r->i, x, r->L0);
+}
+
+/* The 2-D strips' results for a hinge's laws (the blanks' roots, the notch
+ * scales) are functions of its type, its parameter values, the spline and
+ * the in-plane nu, not of the discretisation; the accuracy search builds
+ * the same hinge at several, a sweep the same variant in one thread. So
+ * each thread keeps the last STRIP_MEMO of them. */
+#define STRIP_MEMO 64
+#define STRIP_MEMO_PARAMS 16
+enum { MEMO_ROOT_START, MEMO_ROOT_END, MEMO_NOTCH_SCALE };
+typedef struct {
+  const fz_hinge_type *type;
+  int spline, what, nparams;
+  double nu, params[STRIP_MEMO_PARAMS], value;
+} strip_memo;
+static _Thread_local strip_memo memo[STRIP_MEMO];
+static _Thread_local int memo_count, memo_next;
+
+static int memo_key(const fz_model *m, int spline, int what, double nu,
+                    strip_memo *k) {
+  const size_t np = m->type ? m->type->nparams : 0;
+  if (!m->type || np > STRIP_MEMO_PARAMS)
+    return 0;
+  memset(k, 0, sizeof *k);
+  k->type = m->type;
+  k->spline = spline;
+  k->what = what;
+  k->nparams = (int)np;
+  k->nu = nu;
+  memcpy(k->params, m->params, np * sizeof *k->params);
+  return 1;
+}
+
+static int memo_same(const strip_memo *a, const strip_memo *b) {
+  return a->type == b->type && a->spline == b->spline && a->what == b->what &&
+         a->nparams == b->nparams && a->nu == b->nu &&
+         memcmp(a->params, b->params, (size_t)a->nparams * sizeof *a->params) ==
+             0;
+}
+
+/* The memo's value for the key, or NAN. */
+static double memo_get(const fz_model *m, int spline, int what, double nu) {
+  strip_memo k;
+  if (memo_key(m, spline, what, nu, &k))
+    for (int i = 0; i < memo_count; ++i)
+      if (memo_same(&memo[i], &k))
+        return memo[i].value;
+  return NAN;
+}
+
+static void memo_put(const fz_model *m, int spline, int what, double nu,
+                     double value) {
+  strip_memo k;
+  if (!memo_key(m, spline, what, nu, &k))
+    return;
+  k.value = value;
+  memo[memo_next] = k;
+  memo_next = (memo_next + 1) % STRIP_MEMO;
+  if (memo_count < STRIP_MEMO)
+    ++memo_count;
 }
 
 /* The root length of end e of spline i where its law is not flat (a notch
@@ -396,8 +457,8 @@ static double blank_law_at(double x, const void *ctx) {
  * which the real blank does not have. NAN when a strip cannot be solved. */
 static double blank_root(const fz_builder *b, const fz_model *m, int i, int e,
                          double L0, double nu) {
-  blank_law r = {b, m, i, L0, law_at(b, m, i, 0.0, L0),
-                 law_at(b, m, i, L0, L0)};
+  blank_law r = {
+      b, m, i, L0, law_at(b, m, i, 0.0, L0), law_at(b, m, i, L0, L0)};
   const double T = e ? r.t1 : r.t0, ell = 3.0 * T, w = fmin(L0, 2.0 * T);
   const double lo = e ? L0 - w : 0.0, hi = e ? L0 : w;
   double cuts[MAX_ITEMS + 3], ext[MAX_ITEMS + 3], c_law, c_ext, c_uni;
@@ -474,6 +535,59 @@ static double clamp_obliquity(const fz_builder *b, int i, int e,
   return across > 0.0 ? along / across : HUGE_VAL;
 }
 
+/* Whether spline i's law is the same read from either end. */
+static int law_symmetric(const fz_builder *b, const fz_model *m, int i,
+                         double L0) {
+  for (int k = 0; k <= 16; ++k) {
+    const double x = L0 * k / 32.0, t = law_at(b, m, i, x, L0);
+    if (!(fabs(law_at(b, m, i, L0 - x, L0) - t) <= 1e-12 * t))
+      return 0;
+  }
+  return 1;
+}
+
+/* blank_root for the ends of spline i with need[e]: a law the same from
+ * either end whose windows cover it takes one strip with the blank at both
+ * ends, each root half of what it adds (two strips instead of four). */
+static void blank_roots(const fz_builder *b, const fz_model *m, int i,
+                        double L0, double nu, const int need[2],
+                        double root[2]) {
+  const double T = law_at(b, m, i, 0.0, L0), ell = 3.0 * T;
+  root[0] = root[1] = NAN;
+  if (need[0] && need[1] && 4.0 * T >= L0 && law_symmetric(b, m, i, L0)) {
+    blank_law r = {b, m, i, L0, T, T}, u = {b, m, i, 0.0, T, T};
+    double cuts[MAX_ITEMS + 2], ext[MAX_ITEMS + 4], c_law, c_ext, c_uni;
+    const double uni[2] = {0.0, ell};
+    int n = 0;
+    cuts[n++] = 0.0;
+    for (int k = 0; k < b->nfeatures; ++k) {
+      const double x = b->features[k].at * L0;
+      if (b->features[k].spline == i && x > 0.0 && x < L0)
+        cuts[n++] = x;
+    }
+    cuts[n++] = L0;
+    qsort(cuts + 1, (size_t)n - 2, sizeof *cuts, cmp_double);
+    ext[0] = -ell;
+    memcpy(ext + 1, cuts, (size_t)n * sizeof *ext);
+    ext[n + 1] = L0 + ell;
+    if (fz_strip2d_compliance(blank_law_at, &r, cuts, n, nu, 1, &c_law) == 0 &&
+        fz_strip2d_compliance(blank_law_at, &r, ext, n + 2, nu, 1, &c_ext) ==
+            0 &&
+        fz_strip2d_compliance(blank_law_at, &u, uni, 2, nu, 1, &c_uni) == 0)
+      /* c_ext = c_law + 12 (2 ell + 2 root) / T^3 + (c_uni - 12 ell / T^3) */
+      root[0] = root[1] =
+          0.5 *
+          ((c_ext - c_law - (c_uni - 12.0 * ell / (T * T * T))) * T * T * T /
+               12.0 -
+           2.0 * ell) /
+          T;
+    return;
+  }
+  for (int e = 0; e < 2; ++e)
+    if (need[e])
+      root[e] = blank_root(b, m, i, e, L0, nu);
+}
+
 /* Elastic junctions: each end of spline i clamped to a body is extended
  * into it by FZ_ROOT_LENGTH times its thickness there (ext[i][0], [1]),
  * by the oblique root (oblique_root) where it meets a declared face
@@ -489,20 +603,38 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
     double L0 = hypot(s->b[0] - s->a[0], s->b[1] - s->a[1]), L1;
     if (b->sweep[i] != 0.0)
       L0 *= 0.5 * fabs(b->sweep[i]) / sin(0.5 * fabs(b->sweep[i]));
+    int need[2] = {0, 0};
+    double blank[2] = {NAN, NAN};
     ext[i][0] = ext[i][1] = rot[i][0] = rot[i][1] = 0.0;
+    /* the ends where a clamped law is not flat: the blank's roots */
     for (int k = 0; k < b->nclamps; ++k)
       if (b->clamps[k].spline == i) {
         const int e = b->clamps[k].end == FZ_END;
         const double t = law_at(b, m, i, e ? L0 : 0.0, L0),
                      tn = law_at(b, m, i, e ? L0 * (1 - 1e-6) : 1e-6 * L0, L0);
-        double root = oblique_root(clamp_obliquity(b, i, e, &b->clamps[k]));
         if (!(isfinite(t) && t > 0.0))
           return -1; /* (the beam's own check names it) */
-        if (fabs(tn - t) > 1e-12 * t) {
-          const double r = blank_root(b, m, i, e, L0, nu);
-          if (isfinite(r) && r > 0.0)
-            root = r;
+        if (fabs(tn - t) > 1e-12 * t &&
+            isnan(blank[e] =
+                      memo_get(m, i, e ? MEMO_ROOT_END : MEMO_ROOT_START, nu)))
+          need[e] = 1;
+      }
+    if (need[0] || need[1]) {
+      double r[2];
+      blank_roots(b, m, i, L0, nu, need, r);
+      for (int e = 0; e < 2; ++e)
+        if (need[e]) {
+          blank[e] = r[e];
+          memo_put(m, i, e ? MEMO_ROOT_END : MEMO_ROOT_START, nu, r[e]);
         }
+    }
+    for (int k = 0; k < b->nclamps; ++k)
+      if (b->clamps[k].spline == i) {
+        const int e = b->clamps[k].end == FZ_END;
+        const double t = law_at(b, m, i, e ? L0 : 0.0, L0);
+        double root = oblique_root(clamp_obliquity(b, i, e, &b->clamps[k]));
+        if (isfinite(blank[e]) && blank[e] > 0.0)
+          root = blank[e];
         ext[i][e] = root * t;
       }
     if (ext[i][0] + ext[i][1] < -0.5 * L0) /* a stub at grazing faces */
@@ -555,11 +687,11 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
   if (!m->beams || !m->off || !m->cons || !m->user_data)
     return fz_error_set(err, -1, "out of memory");
   if (opt && opt->junctions == FZ_JUNCTIONS_ELASTIC)
-    (void)extend_at_junctions(
-        b, m,
-        opt->section == FZ_SECTION_PLANE_STRAIN ? mat->nu / (1.0 - mat->nu)
-                                                : mat->nu,
-        ext, rot);
+    (void)extend_at_junctions(b, m,
+                              opt->section == FZ_SECTION_PLANE_STRAIN
+                                  ? mat->nu / (1.0 - mat->nu)
+                                  : mat->nu,
+                              ext, rot);
   for (i = 0; i < b->nsplines; ++i) { /* the laws' data live with the model */
     m->user_data[i] = b->user[i];
     b->user[i] = NULL;
@@ -897,11 +1029,14 @@ fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
       phi = section_phi(m, depth);
       m->stiff /= 1.0 - mat->nu * mat->nu * phi;
     }
-    for (int i = 0; i < m->nsplines; ++i)
-      fz_beam_calibrate_notch(&m->beams[i],
-                              opt->section == FZ_SECTION_AUTO
-                                  ? mat->nu / (1.0 - phi * mat->nu)
-                                  : m->beams[i].notch_nu);
+    for (int i = 0; i < m->nsplines; ++i) {
+      const double nu = opt->section == FZ_SECTION_AUTO
+                            ? mat->nu / (1.0 - phi * mat->nu)
+                            : m->beams[i].notch_nu;
+      const double mu = memo_get(m, i, MEMO_NOTCH_SCALE, nu);
+      memo_put(m, i, MEMO_NOTCH_SCALE, nu,
+               fz_beam_calibrate_notch(&m->beams[i], nu, mu));
+    }
   } else if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
     m->stiff /= 1.0 - mat->nu * mat->nu * section_phi(m, depth);
   }

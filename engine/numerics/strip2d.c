@@ -7,17 +7,14 @@
  * start's nodes are fixed; the end's are slaved to a rigid body (a, b,
  * theta), so the moment on theta turns it by theta = C M. Numbered column
  * by column with the body's three unknowns last, the stiffness is banded
- * (bandwidth about 10 NY) and positive definite: GSL's banded Cholesky. */
+ * (bandwidth about 10 NY) and positive definite: a banded Cholesky by rows
+ * (band_cholesky; GSL's, on the reference CBLAS's rank-1 updates, took 4
+ * times as long, a fifth of a notch hinge's whole run). */
 #include <config.h>
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
-#include <gsl/gsl_vector.h>
 
 #include "strip2d.h"
 
@@ -88,8 +85,7 @@ static void q8_shape(double r, double s, double N[8], double dr[8],
 /* The element stiffness (16 x 16, unit modulus and depth) of nodes (x, y). */
 static void q8_stiffness(const double x[8], const double y[8], double nu,
                          double K[16][16]) {
-  static const double g[3] = {-0.774596669241483377, 0.0,
-                              0.774596669241483377},
+  static const double g[3] = {-0.774596669241483377, 0.0, 0.774596669241483377},
                       w[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
   const double f = 1.0 / (1.0 - nu * nu), D11 = f, D12 = f * nu,
                D33 = 0.5 * f * (1.0 - nu);
@@ -125,6 +121,50 @@ static void q8_stiffness(const double x[8], const double y[8], double nu,
     }
 }
 
+/* The lower band of a symmetric matrix of order n and bandwidth bw, by
+ * rows: entry (i, j), i - bw <= j <= i, at a[i w + j - i + bw], w = bw + 1. */
+#define BAND(a, w, i, j) ((a)[(size_t)(i) * (w) + (j) - (i) + (w)-1])
+
+/* In place: L L^T, L in the band; -1 when not positive definite. */
+static int band_cholesky(double *a, int n, int bw) {
+  const int w = bw + 1;
+  for (int i = 0; i < n; ++i) {
+    const int j0 = i - bw > 0 ? i - bw : 0;
+    for (int j = j0; j <= i; ++j) {
+      const int k0 = j0 > j - bw ? j0 : j - bw;
+      const double *li = &BAND(a, w, i, k0), *lj = &BAND(a, w, j, k0);
+      double sum = BAND(a, w, i, j);
+      for (int k = 0; k < j - k0; ++k)
+        sum -= li[k] * lj[k];
+      if (j < i) {
+        BAND(a, w, i, j) = sum / BAND(a, w, j, j);
+      } else {
+        if (!(sum > 0.0))
+          return -1;
+        BAND(a, w, i, i) = sqrt(sum);
+      }
+    }
+  }
+  return 0;
+}
+
+/* Solve L L^T x = b in place. */
+static void band_solve(const double *a, int n, int bw, double *b) {
+  const int w = bw + 1;
+  for (int i = 0; i < n; ++i) {
+    const int j0 = i - bw > 0 ? i - bw : 0;
+    double sum = b[i];
+    for (int j = j0; j < i; ++j)
+      sum -= BAND(a, w, i, j) * b[j];
+    b[i] = sum / BAND(a, w, i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    b[i] /= BAND(a, w, i, i);
+    for (int j = (i - bw > 0 ? i - bw : 0); j < i; ++j)
+      b[j] -= BAND(a, w, i, j) * b[i];
+  }
+}
+
 /* A local degree of freedom's global unknowns: up to two (index, weight);
  * none for a fixed one. */
 typedef struct {
@@ -141,8 +181,7 @@ int fz_strip2d_compliance(fz_strip_law T, const void *ctx, const double *cuts,
   const law L = {T, ctx};
   double *xs = NULL;
   int *base = NULL, ns = 0, nel, nfree, N, bw = 0, rc = -1;
-  gsl_matrix *A = NULL;
-  gsl_vector *rhs = NULL;
+  double *A = NULL, *rhs = NULL;
 
   if (ncuts < 2 || !(cuts[ncuts - 1] > cuts[0]))
     return -1;
@@ -191,16 +230,18 @@ int fz_strip2d_compliance(fz_strip_law T, const void *ctx, const double *cuts,
   }
   N = nfree + 3;
 
-  /* the bandwidth: the largest index span of one element's unknowns */
-  for (int e = 0; e < nel; ++e) {
-    const int s0 = 2 * e, s2 = 2 * e + 2;
-    const int lo = s0 == 0 ? base[1] : base[s0];
-    const int hi = s2 == ns - 1 ? N - 1 : base[s2] + 2 * (2 * ny + 1) - 1;
-    if (hi - lo > bw)
-      bw = hi - lo;
-  }
-  A = gsl_matrix_calloc((size_t)N, (size_t)bw + 1);
-  rhs = gsl_vector_calloc((size_t)N);
+  /* the bandwidth: the largest index span of one element's unknowns (its
+   * rows' nodes of three stations, the end body's three last) */
+  for (int e = 0; e < nel; ++e)
+    for (int j = 0; j < ny; ++j) {
+      const int s0 = 2 * e, s2 = 2 * e + 2;
+      const int lo = s0 == 0 ? base[1] + 2 * j : base[s0] + 4 * j;
+      const int hi = s2 == ns - 1 ? N - 1 : base[s2] + 4 * j + 5;
+      if (hi - lo > bw)
+        bw = hi - lo;
+    }
+  A = calloc((size_t)N * (size_t)(bw + 1), sizeof *A);
+  rhs = calloc((size_t)N, sizeof *rhs);
   if (!A || !rhs)
     goto done;
 
@@ -233,21 +274,21 @@ int fz_strip2d_compliance(fz_strip_law T, const void *ctx, const double *cuts,
           for (int a = 0; a < m[p].n; ++a)
             for (int b = 0; b < m[q].n; ++b) {
               const int I = m[p].idx[a], J = m[q].idx[b];
-              if (I >= J) /* lower band: (J, I - J) */
-                *gsl_matrix_ptr(A, (size_t)J, (size_t)(I - J)) +=
-                    m[p].c[a] * K[p][q] * m[q].c[b];
+              if (I >= J && I - J <= bw) /* the lower band */
+                BAND(A, bw + 1, I, J) += m[p].c[a] * K[p][q] * m[q].c[b];
+              else if (I >= J)
+                goto done; /* (the bandwidth above covers every element) */
             }
     }
-  gsl_vector_set(rhs, (size_t)N - 1, 1.0);
-  /* GSL's handler is off library-wide (model.c): statuses are checked */
-  if (gsl_linalg_cholesky_band_decomp(A) == GSL_SUCCESS &&
-      gsl_linalg_cholesky_band_svx(A, rhs) == GSL_SUCCESS) {
-    *C = gsl_vector_get(rhs, (size_t)N - 1);
+  rhs[N - 1] = 1.0;
+  if (band_cholesky(A, N, bw) == 0) {
+    band_solve(A, N, bw, rhs);
+    *C = rhs[N - 1];
     rc = isfinite(*C) && *C > 0.0 ? 0 : -1;
   }
 done:
-  gsl_matrix_free(A);
-  gsl_vector_free(rhs);
+  free(A);
+  free(rhs);
   free(base);
   free(xs);
   return rc;

@@ -96,8 +96,7 @@ static void paper_model(void) {
         run(hinges[i], "", &k1, &t1, z1) |
         run(hinges[i], "{notch: elasticity, junctions: elastic, section: auto}",
             &k2, &t2, z2) |
-        run(hinges[i], PAPER_MODEL,
-            &kp, &tp, NULL);
+        run(hinges[i], PAPER_MODEL, &kp, &tp, NULL);
     tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] &&
                z1[1] == z2[1] && kp > k1,
            "%s: the default is the real part's model stated explicitly, to "
@@ -164,8 +163,7 @@ static void leaf_fe(void) {
              "{plugin: leaf, params: {gap: %g, thickness: 1}}", fe[i].L);
     rc = run(hinge, "{notch: beam, junctions: elastic, section: plane_stress}",
              &k0, &t30, NULL) |
-         run(hinge, PAPER_MODEL,
-             &kr, &tr, NULL);
+         run(hinge, PAPER_MODEL, &kr, &tr, NULL);
     tap_ok(rc == 0 && fabs(k0 / fe[i].k_fe - 1) < 0.01,
            "leaf t/L = %g one piece with its bodies: elastic junctions %.6g "
            "N mm/rad, plane-stress FE %.6g (%+.2f %%); rigid clamps %+.1f %% "
@@ -177,9 +175,7 @@ static void leaf_fe(void) {
 
 static void notch_junctions(void) {
   double kr, tr, ke, te;
-  const int rc = run("{plugin: circular}",
-                     PAPER_MODEL,
-                     &kr, &tr, NULL) |
+  const int rc = run("{plugin: circular}", PAPER_MODEL, &kr, &tr, NULL) |
                  run("{plugin: circular}",
                      "{notch: beam, junctions: elastic, section: plane_stress}",
                      &ke, &te, NULL);
@@ -195,9 +191,7 @@ static void notch_junctions(void) {
 
 static void plane_strain(void) {
   double k1, t1, k2, t2;
-  const int rc = run("{plugin: solid-cross}",
-                     PAPER_MODEL,
-                     &k1, &t1, NULL) |
+  const int rc = run("{plugin: solid-cross}", PAPER_MODEL, &k1, &t1, NULL) |
                  run("{plugin: solid-cross}",
                      "{notch: beam, junctions: rigid, section: plane_strain}",
                      &k2, &t2, NULL);
@@ -331,22 +325,69 @@ static void notch_fe(void) {
        1820.591733},
       {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
        130.7512938},
-      /* not among the shapes the saturation was calibrated on: t/rho 0.4 */
       {"{plugin: parabolic, params: {gap: 10, neck: 1, blank: 11}}",
        796.1353426},
+      /* t/rho = 1 (the circle, and an ellipse twice as deep as long) */
+      {"{plugin: circular, params: {gap: 20, tmin: 10}}", 139177.0003},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 5, ratio: 2}}",
+       29182.29831},
+      /* a zoo plugin's law, t/rho 0.48 */
+      {"{plugin: hyperbolic, params: {gap: 10, neck: 1, blank: 5}}",
+       768.1034045},
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     double kb, ke, tq;
     const int rc =
-        run(fe[i].hinge,
-            PAPER_MODEL, &kb, &tq,
-            NULL) |
+        run(fe[i].hinge, PAPER_MODEL, &kb, &tq, NULL) |
         run(fe[i].hinge,
             "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke,
             &tq, NULL);
-    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
+    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.003,
            "%s: notch elasticity %.6g N mm/rad, plane-stress FE %.6g (%+.2f "
-           "%%); the beam model %+.2f %%",
+           "%%, within 0.3 %%); the beam model %+.2f %%",
+           fe[i].hinge, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
+           100 * (kb / fe[i].k_fe - 1));
+  }
+}
+
+/* One piece with the bodies (`hinge2d KIND ... elastic 4 0.3`, as notch_fe):
+ * the notches' bodies blocks of the blank's height a gap long, their own
+ * beam bending 2 x 12 W / (E H^3) taken out of the FE's compliance (it is
+ * the bodies'); the crosses' bodies blocks a gap wide and twice as high,
+ * the strips at +-beta meeting their vertical faces (HINGE2D_ANGLE). None
+ * of these is a calibration point: the blank's root comes from 2-D strips
+ * (model.c, blank_root), the oblique root was measured at 15, 30, 45 and
+ * 60 deg at gap 20. */
+static void one_piece_fe(void) {
+  static const struct {
+    const char *hinge;
+    double k_fe;
+  } fe[] = {
+      {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2411.311955},
+      {"{plugin: circular, params: {gap: 20, tmin: 10}}", 124782.9434},
+      {"{plugin: elliptical, params: {gap: 20, tmin: 5, ratio: 2}}",
+       28029.48122},
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 5, fillet: 5}}",
+       12491.14317},
+      {"{plugin: hyperbolic, params: {gap: 20, neck: 1, blank: 5}}",
+       407.4713971},
+      {"{plugin: cross-spring, params: {gap: 30, thickness: 1, crossing: "
+       "0.5, angle: 75}}",
+       87.19916104},
+      {"{plugin: cross-spring, params: {gap: 30, thickness: 1, crossing: "
+       "0.5, angle: 105}}",
+       67.76353121},
+  };
+  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
+    double kb, ke, tq;
+    const int rc =
+        run(fe[i].hinge, PAPER_MODEL, &kb, &tq, NULL) |
+        run(fe[i].hinge,
+            "{notch: elasticity, junctions: elastic, section: plane_stress}",
+            &ke, &tq, NULL);
+    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
+           "%s one piece: elastic junctions %.6g N mm/rad, plane-stress FE "
+           "%.6g (%+.2f %%); the paper's model %+.2f %%",
            fe[i].hinge, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
            100 * (kb / fe[i].k_fe - 1));
   }
@@ -384,9 +425,7 @@ static void notch_kt(void) {
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     const double
-        kb = kt_of(fe[i].hinge,
-                   PAPER_MODEL,
-                   fe[i].t),
+        kb = kt_of(fe[i].hinge, PAPER_MODEL, fe[i].t),
         ke = kt_of(
             fe[i].hinge,
             "{notch: elasticity, junctions: rigid, section: plane_stress}",
@@ -474,6 +513,7 @@ int main(void) {
   notch_plane_strain();
   notch_exact();
   notch_fe();
+  one_piece_fe();
   notch_kt();
   section_auto();
   fz_registry_free(reg);

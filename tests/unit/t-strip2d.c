@@ -64,7 +64,8 @@ int main(void) {
            "uniform strip: the rigid clamps' restraint (%.4f, %.4f, %.4f "
            "T^-2 at refine 1, 2, 4) converges",
            r[0], r[1], r[2]);
-    tap_ok(rc == 0 && fabs(s / r[2] - 1) < 1e-5, /* round-off of c - 12 L / T^3 */
+    tap_ok(rc == 0 &&
+               fabs(s / r[2] - 1) < 1e-5, /* round-off of c - 12 L / T^3 */
            "uniform strip: the restraint scales as 1 / T^2 (%.9f at T = 2.5, "
            "%.9f at T = 1)",
            s, r[2]);
@@ -84,13 +85,14 @@ int main(void) {
     {
       /* 1 / int 12 dx / t^3 by Paros-Weisbord, E = 1 */
       const double be = t / 20.0, gg = 2 * be + be * be;
-      const double cb = 1.5 / 100.0 / gg *
-                        ((3 + 4 * be + 2 * be * be) / ((1 + be) * gg) +
-                         6 * (1 + be) / pow(gg, 1.5) * atan(sqrt((2 + be) / be)));
+      const double cb =
+          1.5 / 100.0 / gg *
+          ((3 + 4 * be + 2 * be * be) / ((1 + be) * gg) +
+           6 * (1 + be) / pow(gg, 1.5) * atan(sqrt((2 + be) / be)));
       const double rel = cb / c[2] - 1;
       tap_ok(fabs(rel / -0.036690 - 1) < 2e-3,
-             "circular t/R = 0.1: k_2d / k_beam - 1 = %.6f, CalculiX %.6f",
-             rel, -0.036690);
+             "circular t/R = 0.1: k_2d / k_beam - 1 = %.6f, CalculiX %.6f", rel,
+             -0.036690);
     }
   }
   {

@@ -28,10 +28,10 @@
  * (N mm/rad: the beam model's exact stiffness, 1 / int 12 dx / (E t^3)),
  * and k_fe / k_beam - 1; for a notch or fillet in one piece C_blank, the
  * compliance (rad / (N mm)) of its two blocks' own bending, 2 x 12 W /
- * (E H^3) for blocks W long and the blank H high; for a notch or fillet also Kt, the largest
- * surface stress over the neck's nominal 6 M / (d t^2), and where (x from
- * the centre, mm). Environment: CCX (default ccx), HINGE2D_DIR (where the
- * deck goes; default .); HINGE2D_DEPTH (mm): the mesh extruded into
+ * (E H^3) for blocks W long and the blank H high; for a notch or fillet also
+ * Kt, the largest surface stress over the neck's nominal 6 M / (d t^2), and
+ * where (x from the centre, mm). Environment: CCX (default ccx), HINGE2D_DIR
+ * (where the deck goes; default .); HINGE2D_DEPTH (mm): the mesh extruded into
  * C3D20 bricks of that depth instead (HINGE2D_LAYERS through the
  * half-depth, default 8), k per unit depth; with it HINGE2D_THETA_DEG:
  * body 2 turned by so much with NLGEOM (finite strain, ccx's nonlinear
@@ -159,7 +159,8 @@ enum {
   K_FILLET,
   K_PARABOLIC,
   K_CROSS,
-  K_HYPERBOLIC
+  K_HYPERBOLIC,
+  K_TRAPEZOID
 };
 
 typedef struct geo {
@@ -167,7 +168,8 @@ typedef struct geo {
   double R, t, L, H; /* half-length of the profile (R for the notches,
                         L/2 for a fillet), neck; leaf length; body height */
   double a, b;       /* elliptical semi-axes; fillet: b = its radius */
-  double slope;      /* the cross: tan of its strips' angle to the x axis */
+  double slope, off; /* the cross, the trapezoid: tan of its strips' angle
+                        to the x axis, their centre lines' offset at x = 0 */
 } geo;
 
 /* Half-height of the profile at x (|x| <= R): circle, ellipse, or a flat
@@ -360,11 +362,11 @@ static double y_notch(double x, double eta, const void *ctx) {
  * axis, H = t / cos beta upright. */
 static double y_rising(double x, double eta, const void *ctx) {
   const geo *g = ctx;
-  return g->slope * x + eta * g->H * 0.5;
+  return -g->off + g->slope * x + eta * g->H * 0.5;
 }
 static double y_falling(double x, double eta, const void *ctx) {
   const geo *g = ctx;
-  return -g->slope * x + eta * g->H * 0.5;
+  return g->off - g->slope * x + eta * g->H * 0.5;
 }
 
 static double y_flat(double x, double eta, const void *ctx) {
@@ -458,17 +460,19 @@ int main(int argc, char **argv) {
            : strcmp(kind, "fillet") == 0     ? K_FILLET
            : strcmp(kind, "parabolic") == 0  ? K_PARABOLIC
            : strcmp(kind, "hyperbolic") == 0 ? K_HYPERBOLIC
+           : strcmp(kind, "trapezoid") == 0  ? K_TRAPEZOID
            : strcmp(kind, "cross") == 0      ? K_CROSS
                                              : -1;
-  np = g.kind == K_ELLIPTICAL || g.kind == K_FILLET ||
+  np = g.kind == K_TRAPEZOID ? 4
+       : g.kind == K_ELLIPTICAL || g.kind == K_FILLET ||
                g.kind == K_PARABOLIC || g.kind == K_HYPERBOLIC
            ? 3
            : 2;
   if (g.kind < 0 || argc < 3 + np) {
     fprintf(stderr,
             "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
-            "fillet L t r | parabolic L t H | hyperbolic L t H | cross G t,  "
-            "then "
+            "fillet L t r | parabolic L t H | hyperbolic L t H | cross G t | "
+            "trapezoid G t W1 W2,  then "
             "rigid|elastic [refine] [nu]\n");
     return 2;
   }
@@ -488,6 +492,13 @@ int main(int argc, char **argv) {
     g.L = atof(argv[2]); /* the gap between the bodies' faces */
     g.t = atof(argv[3]);
     snprintf(shape, sizeof shape, "G %g t %g", g.L, g.t);
+    break;
+  case K_TRAPEZOID: /* leaves W1 apart on body 1, W2 on body 2 */
+    g.L = atof(argv[2]);
+    g.t = atof(argv[3]);
+    g.a = atof(argv[4]);
+    g.b = atof(argv[5]);
+    snprintf(shape, sizeof shape, "G %g t %g W1 %g W2 %g", g.L, g.t, g.a, g.b);
     break;
   case K_CIRCULAR:
     g.R = atof(argv[2]);
@@ -517,50 +528,72 @@ int main(int argc, char **argv) {
   ny = 8 * refine; /* elements across the thickness */
   for (int j = 0; j <= 2 * ny; ++j)
     etas[j] = -1.0 + (double)j / ny;
-  if (g.kind == K_CROSS) {
-    /* Two strips that overlap without touching (the two-flexure cross's
-     * leaves lie in planes of their own): the falling one's stations are
-     * shifted by a hair so that no node of one meets a node of the other. */
-    const double beta = (getenv("HINGE2D_ANGLE") ? atof(getenv("HINGE2D_ANGLE"))
-                                                 : 45.0) * M_PI / 180.0;
-    const double step = g.t * cos(beta) / (2.0 * refine);
-    const int nx = stations(-0.5 * g.L, 0.5 * g.L, step, 1.0, step, xs, 20000);
-    g.slope = tan(beta);
-    g.H = g.t / cos(beta);
-    block(&m, nx, ny, xs, y_rising, etas, &g);
-    for (int i = 1; i < 2 * nx; ++i)
-      xs[i] += 1e-4 * step;
-    block(&m, nx, ny, xs, y_falling, etas, &g);
+  if (g.kind == K_CROSS || g.kind == K_TRAPEZOID) {
+    /* Two strips rising and falling between the bodies' vertical faces: a
+     * cross's overlap without touching (its leaves lie in planes of their
+     * own: the falling one's stations are shifted by a hair so that no node
+     * of one meets a node of the other), a trapezoid's apart. */
+    double beta;
+    int nx;
+    if (g.kind == K_CROSS) {
+      beta = (getenv("HINGE2D_ANGLE") ? atof(getenv("HINGE2D_ANGLE")) : 45.0) *
+             M_PI / 180.0;
+      g.off = 0.0;
+    } else {
+      beta = atan((g.a - g.b) / (2.0 * g.L));
+      g.off = 0.25 * (g.a + g.b);
+    }
+    {
+      const double step = g.t * cos(beta) / (2.0 * refine);
+      nx = stations(-0.5 * g.L, 0.5 * g.L, step, 1.0, step, xs, 20000);
+      g.slope = tan(beta);
+      g.H = g.t / cos(beta);
+      block(&m, nx, ny, xs, y_rising, etas, &g);
+      for (int i = 1; i < 2 * nx; ++i)
+        xs[i] += 1e-4 * step;
+      block(&m, nx, ny, xs, y_falling, etas, &g);
+    }
     xl = -0.5 * g.L;
     xr = 0.5 * g.L;
-    k_beam = NAN; /* flexzoo's two-flexure-cross is the reference */
+    k_beam = NAN; /* flexzoo's plugin is the reference */
     if (elastic) {
-      /* Blocks G wide and 2 G high whose faces take the strips' ends (at y
-       * = +-G/2, H upright): rows graded from the strips outward and
-       * towards the middle, the strips' own rows where they meet. */
+      /* Blocks G wide whose faces take the strips' ends (centred at +-yc,
+       * H upright): rows graded from the strips outward and towards the
+       * middle, the strips' own rows where they meet; the faces' yc differ
+       * for a trapezoid. */
       const double c = 0.5 * g.L, h2 = 0.5 * g.H, W = g.L;
-      const double Hb = 2.0 * (c * g.slope + c + h2);
-      double up[2000], mid[2000], yb[8000];
-      int nyb = 0, nu_, nm, nb;
+      const double yc[2] = {g.off + c * g.slope, fabs(c * g.slope - g.off)};
+      const double Hb = 2.0 * (fmax(yc[0], yc[1]) + c + h2);
       geo gb = g;
-      const double ye = c * g.slope; /* the strips' ends' centres: +-ye */
-      nu_ = stations(ye + h2, 0.5 * Hb, g.H / ny, 1.25, Hb / 8, up, 2000);
-      nm = stations(-ye + h2, 0.0, g.H / ny, 1.25, Hb / 8, mid, 2000);
-      for (int j = 2 * nu_; j > 0; --j)
-        yb[nyb++] = -up[j];
-      for (int j = 0; j < 2 * ny; ++j)
-        yb[nyb++] = -ye + h2 * etas[j];
-      for (int j = 0; j < 2 * nm; ++j)
-        yb[nyb++] = mid[j];
-      for (int j = 2 * nm; j > 0; --j)
-        yb[nyb++] = -mid[j];
-      for (int j = 0; j <= 2 * ny; ++j)
-        yb[nyb++] = ye + h2 * etas[j];
-      for (int j = 1; j <= 2 * nu_; ++j)
-        yb[nyb++] = up[j];
+      int nb;
       gb.H = 2.0; /* y_flat(eta) = eta: the rows are the y themselves */
       nb = stations(c, c + W, g.t / (2.0 * refine), 1.2, W / 8, xs, 20000);
-      block_and_mirror(&m, nb, (nyb - 1) / 2, xs, y_flat, yb, &gb);
+      for (int side = 1; side >= 0; --side) { /* right (body 2), then left */
+        double up[2000], mid[2000], yb[8000];
+        const double ye = yc[side];
+        int nyb = 0, nu_, nm;
+        nu_ = stations(ye + h2, 0.5 * Hb, g.H / ny, 1.25, Hb / 8, up, 2000);
+        nm = stations(-ye + h2, 0.0, g.H / ny, 1.25, Hb / 8, mid, 2000);
+        for (int j = 2 * nu_; j > 0; --j)
+          yb[nyb++] = -up[j];
+        for (int j = 0; j < 2 * ny; ++j)
+          yb[nyb++] = -ye + h2 * etas[j];
+        for (int j = 0; j < 2 * nm; ++j)
+          yb[nyb++] = mid[j];
+        for (int j = 2 * nm; j > 0; --j)
+          yb[nyb++] = -mid[j];
+        for (int j = 0; j <= 2 * ny; ++j)
+          yb[nyb++] = ye + h2 * etas[j];
+        for (int j = 1; j <= 2 * nu_; ++j)
+          yb[nyb++] = up[j];
+        if (side == 0) /* the left block: the stations mirrored */
+          for (int i = 0; i <= nb; ++i) {
+            const double tmp = xs[i];
+            xs[i] = -xs[2 * nb - i];
+            xs[2 * nb - i] = -tmp;
+          }
+        block(&m, nb, (nyb - 1) / 2, xs, y_flat, yb, &gb);
+      }
       xl = -c - W;
       xr = c + W;
     }
@@ -672,7 +705,8 @@ int main(int argc, char **argv) {
         if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
           fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
       fputc('\n', f);
-      if (g.kind != K_LEAF && g.kind != K_CROSS) { /* the upper surface, Kt */
+      if (g.kind != K_LEAF && g.kind != K_CROSS &&
+          g.kind != K_TRAPEZOID) { /* the upper surface, Kt */
         fprintf(f, "*NSET, NSET=SURF\n");
         c = 0;
         for (int i = 0; i < m.nn; ++i)
@@ -691,7 +725,7 @@ int main(int argc, char **argv) {
             strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
             strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2,
             m.nn + 2, THETA,
-            g.kind != K_LEAF && g.kind != K_CROSS
+            g.kind != K_LEAF && g.kind != K_CROSS && g.kind != K_TRAPEZOID
                 ? "*NODE PRINT, NSET=SURF\nU\n"
                 : "");
   }
@@ -764,7 +798,8 @@ int main(int argc, char **argv) {
              "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne, k_fe,
              k_beam, k_fe / k_beam - 1.0);
-      if (elastic && g.kind != K_LEAF && g.kind != K_CROSS)
+      if (elastic && g.kind != K_LEAF && g.kind != K_CROSS &&
+          g.kind != K_TRAPEZOID)
         /* the blocks' own bending, a beam's under the pure moment: the
          * bodies', not the hinge's (run-fe.sh takes it out) */
         printf(" C_blank %.10g",
