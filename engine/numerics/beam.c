@@ -47,7 +47,7 @@
 /* The step of the notch factor's differences, over its piece's length. */
 #define NOTCH_STEP 1e-4
 /* The width of the notch factor's smooth floor (fz_notch_factor): F =
- * 1 + X within 7e-4 for X >= 0. */
+ * 1 + X within 7e-4 for X >= 0, exactly 1 at X = 0. */
 #define NOTCH_FLOOR_WIDTH 0.1
 /* The cap of the curvature term K (fz_notch_factor): K0 / (1 + |K0| / cap).
  * Where a notch meets its body K0 = h h'' / (1 + h'^2) grows like h / d at
@@ -77,12 +77,19 @@ double fz_notch_factor(double h, double dh, double d2h, double nu) {
                K0 = h * d2h / (1.0 + s2),
                K = K0 / (1.0 + fabs(K0) / NOTCH_K_CAP);
   const double X = (1.2 + 0.8 * nu) * S - 0.4 * nu * K,
-               z = (X + 0.5) / NOTCH_FLOOR_WIDTH;
-  /* 1 + X, bounded below by 1/2 smoothly (a softplus): only a surface
-   * curved far more tightly than the section is thick (h h'' > 2.5 / nu,
-   * within a hair of where a notch meets its body) comes near the bound.
-   * A hard floor is a kink of EI the splines converge on at rate 1. */
-  return 0.5 + NOTCH_FLOOR_WIDTH * (fmax(z, 0.0) + log1p(exp(-fabs(z))));
+               z = (X + 0.5) / NOTCH_FLOOR_WIDTH,
+               z0 = 0.5 / NOTCH_FLOOR_WIDTH;
+  if (dh == 0.0 && d2h == 0.0)
+    return 1.0; /* a flat section: the beam's own EI */
+  /* 1 + X, bounded below by 1/2 smoothly (a softplus, shifted to be 1 at X
+   * = 0): only a surface curved far more tightly than the section is thick
+   * (h h'' > 2.5 / nu, within a hair of where a notch meets its body) comes
+   * near the bound. A hard floor is a kink of EI the splines converge on at
+   * rate 1. */
+  return 0.5 +
+         NOTCH_FLOOR_WIDTH * (fmax(z, 0.0) + log1p(exp(-fabs(z))) - z0 -
+                              log1p(exp(-z0))) +
+         0.5;
 }
 
 static int cmp_double(const void *a, const void *b) {

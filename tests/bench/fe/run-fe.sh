@@ -7,7 +7,8 @@
 #
 #   run-fe.sh RESULTS_DIR        (make bench-fe; about 10 minutes)
 #
-# The crosses (last table): rigid bodies and one piece, at 15 to 60 deg.
+# The crosses and the trapezoid (last tables): rigid bodies and one piece,
+# the leaves meeting the faces at 15 to 60 deg.
 #
 # Then the depth: the same 2-D meshes (refinement 1) extruded into C3D20
 # bricks (HINGE2D_DEPTH, symmetric about the mid-plane) at depths 0.3 to
@@ -279,5 +280,30 @@ cross_row() { # cross_row BETA GAP PLUGIN PARAMS
   done
   cross_row 37.5 30 cross-spring "gap: 30, thickness: 1, crossing: 0.5, angle: 75"
   cross_row 52.5 30 cross-spring "gap: 30, thickness: 1, crossing: 0.5, angle: 105"
+} >>"$out/fe.md"
+# The trapezoid (a four-bar of two leaves that do not cross, meeting the
+# faces at 16.7 and 14 deg): rigid bodies and one piece.
+{
+  echo ""
+  echo "| trapezoid (mm) | FE k, rigid bodies | FE k, one piece | paper model vs rigid | paper model vs one piece | junctions: elastic vs one piece |"
+  echo "|---|---|---|---|---|---|"
+  for gtw in "20 1 20 8" "40 1 30 10" "20 0.5 20 8"; do
+    set -- $gtw
+    kr=$(HINGE2D_DIR=$out/fe "$HINGE2D" trapezoid $1 $2 $3 $4 rigid 4 0.3 |
+      kfe) || exit 1
+    ke=$(HINGE2D_DIR=$out/fe "$HINGE2D" trapezoid $1 $2 $3 $4 elastic 4 0.3 |
+      kfe) || exit 1
+    {
+      case_entry paper trapezoid "gap: $1, thickness: $2, base: $3, top: $4" \
+        "$PAPER"
+      case_entry real trapezoid "gap: $1, thickness: $2, base: $3, top: $4" \
+        "notch: beam, junctions: elastic, section: plane_stress"
+    } | scene_run 1 0.01 0.01 stiffness || exit 1
+    kp=$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)
+    kz=$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)
+    awk -v s="gap $1, t $2, base $3, top $4" -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
+      printf "| %s | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
+        s, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
+  done
 } >>"$out/fe.md"
 cat "$out/fe.md"
