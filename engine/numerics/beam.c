@@ -77,8 +77,7 @@ double fz_notch_factor(double h, double dh, double d2h, double nu) {
                K0 = h * d2h / (1.0 + s2),
                K = K0 / (1.0 + fabs(K0) / NOTCH_K_CAP);
   const double X = (1.2 + 0.8 * nu) * S - 0.4 * nu * K,
-               z = (X + 0.5) / NOTCH_FLOOR_WIDTH,
-               z0 = 0.5 / NOTCH_FLOOR_WIDTH;
+               z = (X + 0.5) / NOTCH_FLOOR_WIDTH, z0 = 0.5 / NOTCH_FLOOR_WIDTH;
   if (dh == 0.0 && d2h == 0.0)
     return 1.0; /* a flat section: the beam's own EI */
   /* 1 + X, bounded below by 1/2 smoothly (a softplus, shifted to be 1 at X
@@ -87,8 +86,8 @@ double fz_notch_factor(double h, double dh, double d2h, double nu) {
    * near the bound. A hard floor is a kink of EI the splines converge on at
    * rate 1. */
   return 0.5 +
-         NOTCH_FLOOR_WIDTH * (fmax(z, 0.0) + log1p(exp(-fabs(z))) - z0 -
-                              log1p(exp(-z0))) +
+         NOTCH_FLOOR_WIDTH *
+             (fmax(z, 0.0) + log1p(exp(-fabs(z))) - z0 - log1p(exp(-z0))) +
          0.5;
 }
 
@@ -184,69 +183,121 @@ static double bending_stiffness(const fz_beam *bm, double s0) {
   return bm->E * bm->depth * t * t * t / (12.0 * fz_beam_notch_factor(bm, s0));
 }
 
-static double strip_law(double x, const void *bm) {
-  return fz_beam_thickness(bm, x);
+/* The calibration's strip: the law with every long flat piece shortened to
+ * FLAT_KEEP thicknesses (a flat piece in pure bending adds exactly 12 l /
+ * T^3 away from its ends, added back; a long one only costs columns and
+ * round-off: 2 % at L/t = 1000). */
+#define FLAT_KEEP 4.0
+typedef struct {
+  const fz_beam *bm;
+  int n;
+  const double *orig, *comp; /* the cuts, and where they sit in the strip */
+  const int *flat;           /* piece i is flat (and maybe shortened) */
+} strip_ctx;
+
+static double strip_law(double x, const void *ctx) {
+  const strip_ctx *c = ctx;
+  int i = 0;
+  while (i + 2 < c->n && x > c->comp[i + 1])
+    ++i;
+  if (c->flat[i])
+    return fz_beam_thickness(c->bm, 0.5 * (c->orig[i] + c->orig[i + 1]));
+  return fz_beam_thickness(c->bm, c->orig[i] + (x - c->comp[i]));
 }
 
-static double compliance_density(double s0, void *bm) {
-  const double t = fz_beam_thickness(bm, s0);
-  return 12.0 * fz_beam_notch_factor(bm, s0) / (t * t * t);
+/* The compliance density 12 F / t^3 where the notch factor applies (the
+ * law's slope or curvature non-zero: scaled_factor's test), or 12 / t^3
+ * where it does not, and 0 elsewhere. */
+typedef struct {
+  const fz_beam *bm;
+  int scaled;
+} density_ctx;
+
+static double density(double s0, void *p) {
+  const density_ctx *c = p;
+  double g[3];
+  const double t = fz_beam_thickness(c->bm, s0);
+  const int varies =
+      notch_geometry(c->bm, s0, g) && (g[1] != 0.0 || g[2] != 0.0);
+  if (varies != c->scaled)
+    return 0.0;
+  return 12.0 *
+         (varies ? fz_notch_factor(g[0], g[1], g[2], c->bm->notch_nu) : 1.0) /
+         (t * t * t);
 }
 
-/* Whether the law varies on [a, b]: its thickness at a few points. */
-static int law_varies(const fz_beam *bm, double a, double b) {
-  const double t0 = fz_beam_thickness(bm, 0.5 * (a + b));
-  for (int k = 1; k < 8; ++k)
-    if (fabs(fz_beam_thickness(bm, a + (b - a) * k / 8.0) - t0) > 1e-13 * t0)
-      return 1;
-  return 0;
+/* Whether the law is the same at 257 points of [a, b]. */
+static int law_flat(const fz_beam *bm, double a, double b) {
+  const double t0 = fz_beam_thickness(bm, a);
+  for (int k = 1; k <= 256; ++k)
+    if (fz_beam_thickness(bm, a + (b - a) * k / 256.0) != t0)
+      return 0;
+  return 1;
 }
 
-/* The scale of F on the law's varying pieces that makes the beam's
- * small-rotation compliance over the law's extent, between rigid bodies,
- * that of the plane-stress strip of the same profile (strip2d.h): the local
- * factor carries how the compliance is spread along the beam, the 2-D
- * solution how much there is (it departs from the local factor's by up to
- * 4 % at t/rho = 1, where the field is no longer a beam's). Left at 1 when
- * the law is constant or the strip cannot be solved. */
+/* The scale of F where the law varies that makes the beam's small-rotation
+ * compliance over the law's extent, between rigid bodies, that of the
+ * plane-stress strip of the same profile (strip2d.h): the local factor
+ * carries how the compliance is spread along the beam, the 2-D solution
+ * how much there is (it departs from the local factor's by up to 4 % at
+ * t/rho = 1, where the field is no longer a beam's). The two parts of the
+ * beam's compliance use the very test scaled_factor applies, point by
+ * point, so a law whose varying part no breakpoint bounds is calibrated
+ * alike. Left at 1 when nothing varies or the strip cannot be solved. */
 static void notch_calibrate(fz_beam *bm) {
   const double lo = bm->law_len > 0.0 ? bm->law_off : 0.0,
                hi = lo + (bm->law_len > 0.0 ? bm->law_len : bm->L);
-  double *cuts, c_var = 0.0, c_const = 0.0, c2d, mu;
-  int n = 0;
+  double *cuts, *comp, c_scaled = 0.0, c_flat = 0.0, added = 0.0, c2d, mu;
+  int n = 0, *flat;
   gsl_integration_cquad_workspace *w;
   bm->notch_scale = 1.0;
   cuts = malloc((size_t)bm->ncuts * sizeof *cuts);
+  comp = malloc((size_t)bm->ncuts * sizeof *comp);
+  flat = malloc((size_t)bm->ncuts * sizeof *flat);
   w = gsl_integration_cquad_workspace_alloc(200);
-  if (!cuts || !w)
+  if (!cuts || !comp || !flat || !w)
     goto done;
   for (int i = 0; i < bm->ncuts; ++i)
     if (bm->cuts[i] >= lo && bm->cuts[i] <= hi &&
         (n == 0 || bm->cuts[i] > cuts[n - 1]))
       cuts[n++] = bm->cuts[i];
+  if (n < 2)
+    goto done;
+  comp[0] = cuts[0];
   for (int i = 0; i + 1 < n; ++i) {
-    gsl_function f = {compliance_density, bm};
-    double v, e;
-    size_t ne;
-    if (!law_varies(bm, cuts[i], cuts[i + 1])) {
-      const double t = fz_beam_thickness(bm, 0.5 * (cuts[i] + cuts[i + 1]));
-      c_const += 12.0 * (cuts[i + 1] - cuts[i]) / (t * t * t);
-    } else if (gsl_integration_cquad(&f, cuts[i], cuts[i + 1], 0.0, 1e-11, w,
-                                     &v, &e, &ne) == GSL_SUCCESS) {
-      c_var += v;
-    } else {
-      goto done;
+    for (int sc = 0; sc < 2; ++sc) {
+      density_ctx dc = {bm, sc};
+      gsl_function f = {density, &dc};
+      double v, e;
+      size_t ne;
+      if (gsl_integration_cquad(&f, cuts[i], cuts[i + 1], 0.0, 1e-11, w, &v, &e,
+                                &ne) != GSL_SUCCESS)
+        goto done;
+      *(sc ? &c_scaled : &c_flat) += v;
+    }
+    flat[i] = law_flat(bm, cuts[i], cuts[i + 1]);
+    {
+      const double len = cuts[i + 1] - cuts[i],
+                   t = fz_beam_thickness(bm, 0.5 * (cuts[i] + cuts[i + 1])),
+                   keep = flat[i] && len > FLAT_KEEP * t ? FLAT_KEEP * t : len;
+      comp[i + 1] = comp[i] + keep;
+      added += 12.0 * (len - keep) / (t * t * t);
     }
   }
-  if (c_var > 0.0 && fz_strip2d_compliance(strip_law, bm, cuts, n, bm->notch_nu,
-                                           1, &c2d) == 0) {
-    mu = (c2d - c_const) / c_var;
-    if (mu > 0.2 && mu < 5.0)
-      bm->notch_scale = mu;
+  {
+    const strip_ctx sc = {bm, n, cuts, comp, flat};
+    if (c_scaled > 0.0 && fz_strip2d_compliance(strip_law, &sc, comp, n,
+                                                bm->notch_nu, 1, &c2d) == 0) {
+      mu = (c2d + added - c_flat) / c_scaled;
+      if (mu > 0.2 && mu < 5.0)
+        bm->notch_scale = mu;
+    }
   }
 done:
   gsl_integration_cquad_workspace_free(w);
   free(cuts);
+  free(comp);
+  free(flat);
 }
 
 double fz_beam_calibrate_notch(fz_beam *bm, double nu, double scale) {

@@ -112,7 +112,7 @@ void fz_beam_clear(fz_beam *bm);
 double fz_beam_thickness(const fz_beam *bm, double s0);
 
 /**
- * The factor F > 1/2 by which 2-D elasticity makes a beam of varying
+ * The factor F (> 0.499) by which 2-D elasticity makes a beam of varying
  * thickness more compliant in bending than its thickness law says
  * (model.notch: elasticity; 1 otherwise): EI = E d t^3 / (12 F) at s0 (mm).
  * The local factor (fz_notch_factor) of the law's slope and curvature

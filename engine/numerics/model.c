@@ -394,17 +394,19 @@ static double blank_law_at(double x, const void *ctx) {
  * each thread keeps the last STRIP_MEMO of them. */
 #define STRIP_MEMO 64
 #define STRIP_MEMO_PARAMS 16
-enum { MEMO_ROOT_START, MEMO_ROOT_END, MEMO_NOTCH_SCALE };
+enum { MEMO_ROOTS, MEMO_NOTCH_SCALE };
 typedef struct {
   const fz_hinge_type *type;
-  int spline, what, nparams;
-  double nu, params[STRIP_MEMO_PARAMS], value;
+  int spline, what, nparams, opts;
+  double nu, params[STRIP_MEMO_PARAMS], value[2];
 } strip_memo;
 static _Thread_local strip_memo memo[STRIP_MEMO];
 static _Thread_local int memo_count, memo_next;
 
-static int memo_key(const fz_model *m, int spline, int what, double nu,
-                    strip_memo *k) {
+/* The key; @p opts: what else the value was found with (the ends that
+ * need a root; the model options, which move the strips' cuts by 1e-12). */
+static int memo_key(const fz_model *m, int spline, int what, int opts,
+                    double nu, strip_memo *k) {
   const size_t np = m->type ? m->type->nparams : 0;
   if (!m->type || np > STRIP_MEMO_PARAMS)
     return 0;
@@ -412,39 +414,52 @@ static int memo_key(const fz_model *m, int spline, int what, double nu,
   k->type = m->type;
   k->spline = spline;
   k->what = what;
+  k->opts = opts;
   k->nparams = (int)np;
   k->nu = nu;
   memcpy(k->params, m->params, np * sizeof *k->params);
   return 1;
 }
 
-static int memo_same(const strip_memo *a, const strip_memo *b) {
-  return a->type == b->type && a->spline == b->spline && a->what == b->what &&
-         a->nparams == b->nparams && a->nu == b->nu &&
-         memcmp(a->params, b->params, (size_t)a->nparams * sizeof *a->params) ==
-             0;
+static strip_memo *memo_find(const strip_memo *k) {
+  for (int i = 0; i < memo_count; ++i)
+    if (memo[i].type == k->type && memo[i].spline == k->spline &&
+        memo[i].what == k->what && memo[i].opts == k->opts &&
+        memo[i].nparams == k->nparams && memo[i].nu == k->nu &&
+        memcmp(memo[i].params, k->params,
+               (size_t)k->nparams * sizeof *k->params) == 0)
+      return &memo[i];
+  return NULL;
 }
 
-/* The memo's value for the key, or NAN. */
-static double memo_get(const fz_model *m, int spline, int what, double nu) {
+/* The memo's values for the key into v[2]; 0 when there are none. */
+static int memo_get(const fz_model *m, int spline, int what, int opts,
+                    double nu, double v[2]) {
   strip_memo k;
-  if (memo_key(m, spline, what, nu, &k))
-    for (int i = 0; i < memo_count; ++i)
-      if (memo_same(&memo[i], &k))
-        return memo[i].value;
-  return NAN;
+  const strip_memo *hit;
+  if (!memo_key(m, spline, what, opts, nu, &k) || !(hit = memo_find(&k)))
+    return 0;
+  v[0] = hit->value[0];
+  v[1] = hit->value[1];
+  return 1;
 }
 
-static void memo_put(const fz_model *m, int spline, int what, double nu,
-                     double value) {
-  strip_memo k;
-  if (!memo_key(m, spline, what, nu, &k))
+/* Keep v[2] for the key (in place when it is there: the ring holds each
+ * key once). */
+static void memo_put(const fz_model *m, int spline, int what, int opts,
+                     double nu, const double v[2]) {
+  strip_memo k, *slot;
+  if (!memo_key(m, spline, what, opts, nu, &k))
     return;
-  k.value = value;
-  memo[memo_next] = k;
-  memo_next = (memo_next + 1) % STRIP_MEMO;
-  if (memo_count < STRIP_MEMO)
-    ++memo_count;
+  k.value[0] = v[0];
+  k.value[1] = v[1];
+  if (!(slot = memo_find(&k))) {
+    slot = &memo[memo_next];
+    memo_next = (memo_next + 1) % STRIP_MEMO;
+    if (memo_count < STRIP_MEMO)
+      ++memo_count;
+  }
+  *slot = k;
 }
 
 /* The root length of end e of spline i where its law is not flat (a notch
@@ -606,7 +621,8 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
     int need[2] = {0, 0};
     double blank[2] = {NAN, NAN};
     ext[i][0] = ext[i][1] = rot[i][0] = rot[i][1] = 0.0;
-    /* the ends where a clamped law is not flat: the blank's roots */
+    /* the ends where a clamped law is not flat: the blank's roots, both
+     * found (and kept) together */
     for (int k = 0; k < b->nclamps; ++k)
       if (b->clamps[k].spline == i) {
         const int e = b->clamps[k].end == FZ_END;
@@ -614,19 +630,13 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
                      tn = law_at(b, m, i, e ? L0 * (1 - 1e-6) : 1e-6 * L0, L0);
         if (!(isfinite(t) && t > 0.0))
           return -1; /* (the beam's own check names it) */
-        if (fabs(tn - t) > 1e-12 * t &&
-            isnan(blank[e] =
-                      memo_get(m, i, e ? MEMO_ROOT_END : MEMO_ROOT_START, nu)))
+        if (fabs(tn - t) > 1e-12 * t)
           need[e] = 1;
       }
-    if (need[0] || need[1]) {
-      double r[2];
-      blank_roots(b, m, i, L0, nu, need, r);
-      for (int e = 0; e < 2; ++e)
-        if (need[e]) {
-          blank[e] = r[e];
-          memo_put(m, i, e ? MEMO_ROOT_END : MEMO_ROOT_START, nu, r[e]);
-        }
+    if ((need[0] || need[1]) &&
+        !memo_get(m, i, MEMO_ROOTS, need[0] + 2 * need[1], nu, blank)) {
+      blank_roots(b, m, i, L0, nu, need, blank);
+      memo_put(m, i, MEMO_ROOTS, need[0] + 2 * need[1], nu, blank);
     }
     for (int k = 0; k < b->nclamps; ++k)
       if (b->clamps[k].spline == i) {
@@ -1033,9 +1043,14 @@ fz_model *fz_model_new_opts(const fz_hinge_type *type, const double *params,
       const double nu = opt->section == FZ_SECTION_AUTO
                             ? mat->nu / (1.0 - phi * mat->nu)
                             : m->beams[i].notch_nu;
-      const double mu = memo_get(m, i, MEMO_NOTCH_SCALE, nu);
-      memo_put(m, i, MEMO_NOTCH_SCALE, nu,
-               fz_beam_calibrate_notch(&m->beams[i], nu, mu));
+      const int opts = (int)opt->junctions + 8 * (int)opt->section;
+      double mu[2] = {NAN, NAN};
+      if (!memo_get(m, i, MEMO_NOTCH_SCALE, opts, nu, mu)) {
+        mu[0] = fz_beam_calibrate_notch(&m->beams[i], nu, NAN);
+        memo_put(m, i, MEMO_NOTCH_SCALE, opts, nu, mu);
+      } else {
+        (void)fz_beam_calibrate_notch(&m->beams[i], nu, mu[0]);
+      }
     }
   } else if (rc >= 0 && opt && opt->section == FZ_SECTION_AUTO) {
     m->stiff /= 1.0 - mat->nu * mat->nu * section_phi(m, depth);

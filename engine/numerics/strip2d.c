@@ -7,7 +7,7 @@
  * start's nodes are fixed; the end's are slaved to a rigid body (a, b,
  * theta), so the moment on theta turns it by theta = C M. Numbered column
  * by column with the body's three unknowns last, the stiffness is banded
- * (bandwidth about 10 NY) and positive definite: a banded Cholesky by rows
+ * (bandwidth 6 NY + 9) and positive definite: a banded Cholesky by rows
  * (band_cholesky; GSL's, on the reference CBLAS's rank-1 updates, took 4
  * times as long, a fifth of a notch hinge's whole run). */
 #include <config.h>

@@ -311,7 +311,8 @@ static void notch_plane_strain(void) {
 
 /* Plane-stress FE with rigid bodies (`hinge2d KIND ... rigid 4 0.3`:
  * CalculiX CPE8, E = 20000 MPa, nu = 0.3, depth 1 mm; mesh error under
- * 1e-4), N mm/rad, and the same geometry in flexzoo. */
+ * 1e-3, 1e-4 below t/rho = 0.4), N mm/rad, and the same geometry in
+ * flexzoo. */
 static void notch_fe(void) {
   static const struct {
     const char *hinge;
