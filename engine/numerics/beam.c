@@ -211,10 +211,15 @@ static double strip_law(double x, const void *ctx) {
 typedef struct {
   const fz_beam *bm;
   int scaled;
+  double a, b; /* the piece integrated over */
 } density_ctx;
 
-static double density(double s0, void *p) {
+static double density(double s, void *p) {
   const density_ctx *c = p;
+  /* a hair inside the piece: at a cut the law's geometry is the next
+   * piece's, a jump at the quadrature's end point it would chase */
+  const double d = 1e-9 * (c->b - c->a),
+               s0 = fmin(fmax(s, c->a + d), c->b - d);
   double g[3];
   const double t = fz_beam_thickness(c->bm, s0);
   const int varies =
@@ -266,7 +271,7 @@ static void notch_calibrate(fz_beam *bm) {
   comp[0] = cuts[0];
   for (int i = 0; i + 1 < n; ++i) {
     for (int sc = 0; sc < 2; ++sc) {
-      density_ctx dc = {bm, sc};
+      density_ctx dc = {bm, sc, cuts[i], cuts[i + 1]};
       gsl_function f = {density, &dc};
       double v, e;
       size_t ne;

@@ -326,6 +326,9 @@ static void notch_fe(void) {
        1820.591733},
       {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}",
        130.7512938},
+      /* (its calibration's quadrature once chased a jump at a cut) */
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 2}}",
+       93.82571994},
       {"{plugin: parabolic, params: {gap: 10, neck: 1, blank: 11}}",
        796.1353426},
       /* t/rho = 1 (the circle, and an ellipse twice as deep as long) */
