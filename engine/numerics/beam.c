@@ -188,6 +188,8 @@ static double bending_stiffness(const fz_beam *bm, double s0) {
  * T^3 away from its ends, added back; a long one only costs columns and
  * round-off: 2 % at L/t = 1000). */
 #define FLAT_KEEP 4.0
+/* Subintervals the calibration's quadrature may use per piece. */
+#define QUAD_LIMIT 400
 typedef struct {
   const fz_beam *bm;
   int n;
@@ -218,8 +220,7 @@ static double density(double s, void *p) {
   const density_ctx *c = p;
   /* a hair inside the piece: at a cut the law's geometry is the next
    * piece's, a jump at the quadrature's end point it would chase */
-  const double d = 1e-9 * (c->b - c->a),
-               s0 = fmin(fmax(s, c->a + d), c->b - d);
+  const double d = 1e-9 * (c->b - c->a), s0 = fmin(fmax(s, c->a + d), c->b - d);
   double g[3];
   const double t = fz_beam_thickness(c->bm, s0);
   const int varies =
@@ -254,12 +255,12 @@ static void notch_calibrate(fz_beam *bm) {
                hi = lo + (bm->law_len > 0.0 ? bm->law_len : bm->L);
   double *cuts, *comp, c_scaled = 0.0, c_flat = 0.0, added = 0.0, c2d, mu;
   int n = 0, *flat;
-  gsl_integration_cquad_workspace *w;
+  gsl_integration_workspace *w;
   bm->notch_scale = 1.0;
   cuts = malloc((size_t)bm->ncuts * sizeof *cuts);
   comp = malloc((size_t)bm->ncuts * sizeof *comp);
   flat = malloc((size_t)bm->ncuts * sizeof *flat);
-  w = gsl_integration_cquad_workspace_alloc(200);
+  w = gsl_integration_workspace_alloc(QUAD_LIMIT);
   if (!cuts || !comp || !flat || !w)
     goto done;
   for (int i = 0; i < bm->ncuts; ++i)
@@ -274,9 +275,14 @@ static void notch_calibrate(fz_beam *bm) {
       density_ctx dc = {bm, sc, cuts[i], cuts[i + 1]};
       gsl_function f = {density, &dc};
       double v, e;
-      size_t ne;
-      if (gsl_integration_cquad(&f, cuts[i], cuts[i + 1], 0.0, 1e-11, w, &v, &e,
-                                &ne) != GSL_SUCCESS)
+      /* adaptive Gauss-Kronrod, bounded in its work: where round-off
+       * stops it short of 1e-11 its estimate stands (cquad, asked for
+       * what round-off forbids, would bisect without end) */
+      const int st =
+          gsl_integration_qag(&f, cuts[i], cuts[i + 1], 0.0, 1e-11, QUAD_LIMIT,
+                              GSL_INTEG_GAUSS21, w, &v, &e);
+      if (!isfinite(v) || (st != GSL_SUCCESS && st != GSL_EROUND &&
+                           st != GSL_EMAXITER && st != GSL_ESING))
         goto done;
       *(sc ? &c_scaled : &c_flat) += v;
     }
@@ -299,7 +305,7 @@ static void notch_calibrate(fz_beam *bm) {
     }
   }
 done:
-  gsl_integration_cquad_workspace_free(w);
+  gsl_integration_workspace_free(w);
   free(cuts);
   free(comp);
   free(flat);
