@@ -462,53 +462,51 @@ static void memo_put(const fz_model *m, int spline, int what, int opts,
   *slot = k;
 }
 
-/* The root length of end e of spline i where its law is not flat (a notch
- * or a fillet meeting its body), in units of the end's thickness T: the
- * body taken as the blank continuing at T, its own bending (a beam's, 12 l
- * / T^3 over a length l) the body's business. From three plane-stress
- * strips (strip2d.h) over the last 2 T of the law (all of it if shorter):
- * the law between rigid bodies, the law with the blank 3 T long beyond the
- * end, and a uniform strip 3 T long for the rigid clamp's own restraint,
- * which the real blank does not have. NAN when a strip cannot be solved. */
-static double blank_root(const fz_builder *b, const fz_model *m, int i, int e,
-                         double L0, double nu) {
-  blank_law r = {
+/* The root length of the ends @p ends (1: the start, 2: the end, 3: both,
+ * of one thickness) of spline i where its law is not flat (a notch or a
+ * fillet meeting its body), in units of the end's thickness T, their mean:
+ * the body taken as the blank continuing at T, its own bending (a beam's,
+ * 12 l / T^3 over a length l) the body's business. From three plane-stress
+ * strips (strip2d.h) over the last 2 T of the law at one end (all of it if
+ * shorter, and for both ends): the law between rigid bodies, the law with
+ * the blank 3 T long beyond the ends, and a uniform strip 3 T long for the
+ * rigid clamp's own restraint, which the real blank does not have. NAN
+ * when a strip cannot be solved. */
+static double blank_root(const fz_builder *b, const fz_model *m, int i,
+                         int ends, double L0, double nu) {
+  const blank_law r = {
       b, m, i, L0, law_at(b, m, i, 0.0, L0), law_at(b, m, i, L0, L0)};
-  const double T = e ? r.t1 : r.t0, ell = 3.0 * T, w = fmin(L0, 2.0 * T);
-  const double lo = e ? L0 - w : 0.0, hi = e ? L0 : w;
-  double cuts[MAX_ITEMS + 3], ext[MAX_ITEMS + 3], c_law, c_ext, c_uni;
-  int n = 0;
+  const int k = ends == 3 ? 2 : 1; /* the ends continued */
+  const double T = ends == 2 ? r.t1 : r.t0, ell = 3.0 * T,
+               w = ends == 3 ? L0 : fmin(L0, 2.0 * T);
+  const double lo = ends == 2 ? L0 - w : 0.0, hi = ends == 1 ? w : L0;
+  const blank_law u = {b, m, i, 0.0, T, T}; /* the blank alone */
+  const double uni[2] = {hi, hi + ell};
+  double cuts[MAX_ITEMS + 2], ext[MAX_ITEMS + 4], c_law, c_ext, c_uni;
+  int n = 0, ne = 0;
   cuts[n++] = lo;
-  for (int k = 0; k < b->nfeatures; ++k) {
-    const double x = b->features[k].at * L0;
-    if (b->features[k].spline == i && x > lo && x < hi)
+  for (int f = 0; f < b->nfeatures; ++f) {
+    const double x = b->features[f].at * L0;
+    if (b->features[f].spline == i && x > lo && x < hi)
       cuts[n++] = x;
   }
   cuts[n++] = hi;
   qsort(cuts + 1, (size_t)n - 2, sizeof *cuts, cmp_double);
-  if (e) {
-    memcpy(ext, cuts, (size_t)n * sizeof *ext);
-    ext[n] = hi + ell;
-  } else {
-    ext[0] = lo - ell;
-    memcpy(ext + 1, cuts, (size_t)n * sizeof *ext);
-  }
-  {
-    const double uni[2] = {hi, hi + ell};
-    blank_law u = r;
-    u.t0 = u.t1 = T;
-    u.L0 = 0.0; /* the blank alone: T everywhere */
-    if (fz_strip2d_compliance(blank_law_at, &r, cuts, n, nu, 1, &c_law) < 0 ||
-        fz_strip2d_compliance(blank_law_at, &r, ext, n + 1, nu, 1, &c_ext) <
-            0 ||
-        fz_strip2d_compliance(blank_law_at, &u, uni, 2, nu, 1, &c_uni) < 0)
-      return NAN;
-  }
-  /* c_ext = c_law + 12 (ell + root) / T^3 + (c_uni - 12 ell / T^3) / 2 */
-  return ((c_ext - c_law - 0.5 * (c_uni - 12.0 * ell / (T * T * T))) * T * T *
-              T / 12.0 -
-          ell) /
-         T;
+  if (ends & 1)
+    ext[ne++] = lo - ell;
+  memcpy(ext + ne, cuts, (size_t)n * sizeof *ext);
+  ne += n;
+  if (ends & 2)
+    ext[ne++] = hi + ell;
+  if (fz_strip2d_compliance(blank_law_at, &r, cuts, n, nu, 1, &c_law) < 0 ||
+      fz_strip2d_compliance(blank_law_at, &r, ext, ne, nu, 1, &c_ext) < 0 ||
+      fz_strip2d_compliance(blank_law_at, &u, uni, 2, nu, 1, &c_uni) < 0)
+    return NAN;
+  /* c_ext = c_law + 12 k (ell + root) / T^3 + k (c_uni - 12 ell / T^3) / 2 */
+  return ((c_ext - c_law - 0.5 * k * (c_uni - 12.0 * ell / (T * T * T))) * T *
+              T * T / 12.0 -
+          k * ell) /
+         (k * T);
 }
 
 /* The root length, in thicknesses, of a strip of constant thickness built
@@ -567,40 +565,15 @@ static int law_symmetric(const fz_builder *b, const fz_model *m, int i,
 static void blank_roots(const fz_builder *b, const fz_model *m, int i,
                         double L0, double nu, const int need[2],
                         double root[2]) {
-  const double T = law_at(b, m, i, 0.0, L0), ell = 3.0 * T;
   root[0] = root[1] = NAN;
-  if (need[0] && need[1] && 4.0 * T >= L0 && law_symmetric(b, m, i, L0)) {
-    blank_law r = {b, m, i, L0, T, T}, u = {b, m, i, 0.0, T, T};
-    double cuts[MAX_ITEMS + 2], ext[MAX_ITEMS + 4], c_law, c_ext, c_uni;
-    const double uni[2] = {0.0, ell};
-    int n = 0;
-    cuts[n++] = 0.0;
-    for (int k = 0; k < b->nfeatures; ++k) {
-      const double x = b->features[k].at * L0;
-      if (b->features[k].spline == i && x > 0.0 && x < L0)
-        cuts[n++] = x;
-    }
-    cuts[n++] = L0;
-    qsort(cuts + 1, (size_t)n - 2, sizeof *cuts, cmp_double);
-    ext[0] = -ell;
-    memcpy(ext + 1, cuts, (size_t)n * sizeof *ext);
-    ext[n + 1] = L0 + ell;
-    if (fz_strip2d_compliance(blank_law_at, &r, cuts, n, nu, 1, &c_law) == 0 &&
-        fz_strip2d_compliance(blank_law_at, &r, ext, n + 2, nu, 1, &c_ext) ==
-            0 &&
-        fz_strip2d_compliance(blank_law_at, &u, uni, 2, nu, 1, &c_uni) == 0)
-      /* c_ext = c_law + 12 (2 ell + 2 root) / T^3 + (c_uni - 12 ell / T^3) */
-      root[0] = root[1] =
-          0.5 *
-          ((c_ext - c_law - (c_uni - 12.0 * ell / (T * T * T))) * T * T * T /
-               12.0 -
-           2.0 * ell) /
-          T;
+  if (need[0] && need[1] && 4.0 * law_at(b, m, i, 0.0, L0) >= L0 &&
+      law_symmetric(b, m, i, L0)) {
+    root[0] = root[1] = blank_root(b, m, i, 3, L0, nu);
     return;
   }
   for (int e = 0; e < 2; ++e)
     if (need[e])
-      root[e] = blank_root(b, m, i, e, L0, nu);
+      root[e] = blank_root(b, m, i, e ? 2 : 1, L0, nu);
 }
 
 /* Elastic junctions: each end of spline i clamped to a body is extended

@@ -309,15 +309,34 @@ static void notch_plane_strain(void) {
          k1 * (1 - 0.09) / k2 - 1);
 }
 
+/* A stored FE stiffness (N mm/rad) of a hinge. */
+typedef struct {
+  const char *hinge;
+  double k_fe;
+} fe_case;
+
+/* Each case in @p model against its FE value within @p tol, the paper's
+ * model beside it; @p what names the model in the message. */
+static void fe_check(const fe_case *fe, size_t n, const char *model, double tol,
+                     const char *what) {
+  for (size_t i = 0; i < n; ++i) {
+    double kb, ke, tq;
+    const int rc = run(fe[i].hinge, PAPER_MODEL, &kb, &tq, NULL) |
+                   run(fe[i].hinge, model, &ke, &tq, NULL);
+    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < tol,
+           "%s: %s %.6g N mm/rad, plane-stress FE %.6g (%+.2f %%, within "
+           "%g %%); the paper's model %+.2f %%",
+           fe[i].hinge, what, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
+           100 * tol, 100 * (kb / fe[i].k_fe - 1));
+  }
+}
+
 /* Plane-stress FE with rigid bodies (`hinge2d KIND ... rigid 4 0.3`:
  * CalculiX CPE8, E = 20000 MPa, nu = 0.3, depth 1 mm; mesh error under
  * 1e-3, 1e-4 below t/rho = 0.4), N mm/rad, and the same geometry in
  * flexzoo. */
 static void notch_fe(void) {
-  static const struct {
-    const char *hinge;
-    double k_fe;
-  } fe[] = {
+  static const fe_case fe[] = {
       {"{plugin: circular, params: {gap: 20, tmin: 0.4}}", 44.79228595},
       {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2427.015614},
       {"{plugin: elliptical, params: {gap: 20, tmin: 0.5, ratio: 2}}",
@@ -339,19 +358,9 @@ static void notch_fe(void) {
       {"{plugin: hyperbolic, params: {gap: 10, neck: 1, blank: 5}}",
        768.1034045},
   };
-  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
-    double kb, ke, tq;
-    const int rc =
-        run(fe[i].hinge, PAPER_MODEL, &kb, &tq, NULL) |
-        run(fe[i].hinge,
-            "{notch: elasticity, junctions: rigid, section: plane_stress}", &ke,
-            &tq, NULL);
-    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.003,
-           "%s: notch elasticity %.6g N mm/rad, plane-stress FE %.6g (%+.2f "
-           "%%, within 0.3 %%); the beam model %+.2f %%",
-           fe[i].hinge, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
-           100 * (kb / fe[i].k_fe - 1));
-  }
+  fe_check(fe, sizeof fe / sizeof fe[0],
+           "{notch: elasticity, junctions: rigid, section: plane_stress}",
+           0.003, "notch elasticity");
 }
 
 /* One piece with the bodies (`hinge2d KIND ... elastic 4 0.3`, as notch_fe):
@@ -363,10 +372,7 @@ static void notch_fe(void) {
  * (model.c, blank_root), the oblique root was measured at 15, 30, 45 and
  * 60 deg at gap 20. */
 static void one_piece_fe(void) {
-  static const struct {
-    const char *hinge;
-    double k_fe;
-  } fe[] = {
+  static const fe_case fe[] = {
       {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2411.311955},
       {"{plugin: circular, params: {gap: 20, tmin: 10}}", 124782.9434},
       {"{plugin: elliptical, params: {gap: 20, tmin: 5, ratio: 2}}",
@@ -382,19 +388,9 @@ static void one_piece_fe(void) {
        "0.5, angle: 105}}",
        67.76353121},
   };
-  for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
-    double kb, ke, tq;
-    const int rc =
-        run(fe[i].hinge, PAPER_MODEL, &kb, &tq, NULL) |
-        run(fe[i].hinge,
-            "{notch: elasticity, junctions: elastic, section: plane_stress}",
-            &ke, &tq, NULL);
-    tap_ok(rc == 0 && fabs(ke / fe[i].k_fe - 1) < 0.01,
-           "%s one piece: elastic junctions %.6g N mm/rad, plane-stress FE "
-           "%.6g (%+.2f %%); the paper's model %+.2f %%",
-           fe[i].hinge, ke, fe[i].k_fe, 100 * (ke / fe[i].k_fe - 1),
-           100 * (kb / fe[i].k_fe - 1));
-  }
+  fe_check(fe, sizeof fe / sizeof fe[0],
+           "{notch: elasticity, junctions: elastic, section: plane_stress}",
+           0.01, "one piece, elastic junctions");
 }
 
 /* The largest stress over the neck's nominal 6 T / (d t^2) at 1 deg. */

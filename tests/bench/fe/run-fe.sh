@@ -252,21 +252,29 @@ rotation "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
 # its oblique elastic junctions (the angles 15, 30, 45 and 60 deg at gap 20
 # are oblique_root's calibration, in model.c; gap 50 and 37.5, 52.5 deg at
 # gap 30 are not).
-cross_row() { # cross_row BETA GAP PLUGIN PARAMS
-  kr=$(HINGE2D_ANGLE=$1 HINGE2D_DIR=$out/fe "$HINGE2D" cross $2 1 rigid 4 0.3 |
+# strips_row ANGLE LABEL PLUGIN PARAMS HINGE2D-ARGS...: the FE of two
+# oblique strips (HINGE2D_ANGLE, deg: the cross's) with rigid bodies and in
+# one piece, and flexzoo's paper model and elastic junctions; one row.
+strips_row() {
+  angle=$1 label=$2 plugin=$3 params=$4
+  shift 4
+  kr=$(HINGE2D_ANGLE=$angle HINGE2D_DIR=$out/fe "$HINGE2D" "$@" rigid 4 0.3 |
     kfe) || exit 1
-  ke=$(HINGE2D_ANGLE=$1 HINGE2D_DIR=$out/fe "$HINGE2D" cross $2 1 elastic 4 \
+  ke=$(HINGE2D_ANGLE=$angle HINGE2D_DIR=$out/fe "$HINGE2D" "$@" elastic 4 \
     0.3 | kfe) || exit 1
   {
-    case_entry paper $3 "$4" "$PAPER"
-    case_entry real $3 "$4" \
+    case_entry paper $plugin "$params" "$PAPER"
+    case_entry real $plugin "$params" \
       "notch: beam, junctions: elastic, section: plane_stress"
   } | scene_run 1 0.01 0.01 stiffness || exit 1
   kp=$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)
   kz=$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)
-  awk -v b=$1 -v g=$2 -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
-    printf "| %g° | gap %g, t 1 | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
-      b, g, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
+  awk -v s="$label" -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
+    printf "| %s | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
+      s, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
+}
+cross_row() { # cross_row BETA GAP PLUGIN PARAMS
+  strips_row $1 "$1° | gap $2, t 1" $3 "$4" cross $2 1
 }
 {
   echo ""
@@ -289,21 +297,8 @@ cross_row() { # cross_row BETA GAP PLUGIN PARAMS
   echo "|---|---|---|---|---|---|"
   for gtw in "20 1 20 8" "40 1 30 10" "20 0.5 20 8"; do
     set -- $gtw
-    kr=$(HINGE2D_DIR=$out/fe "$HINGE2D" trapezoid $1 $2 $3 $4 rigid 4 0.3 |
-      kfe) || exit 1
-    ke=$(HINGE2D_DIR=$out/fe "$HINGE2D" trapezoid $1 $2 $3 $4 elastic 4 0.3 |
-      kfe) || exit 1
-    {
-      case_entry paper trapezoid "gap: $1, thickness: $2, base: $3, top: $4" \
-        "$PAPER"
-      case_entry real trapezoid "gap: $1, thickness: $2, base: $3, top: $4" \
-        "notch: beam, junctions: elastic, section: plane_stress"
-    } | scene_run 1 0.01 0.01 stiffness || exit 1
-    kp=$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)
-    kz=$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)
-    awk -v s="gap $1, t $2, base $3, top $4" -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
-      printf "| %s | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
-        s, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
+    strips_row 0 "gap $1, t $2, base $3, top $4" trapezoid \
+      "gap: $1, thickness: $2, base: $3, top: $4" trapezoid $1 $2 $3 $4
   done
 } >>"$out/fe.md"
 cat "$out/fe.md"
