@@ -541,7 +541,8 @@ CLEANFILES += tests/bench/bench$(EXEEXT) tests/bench/bench-accuracy$(EXEEXT) \
 EXTRA_DIST += tests/bench/run-bench.sh tests/bench/ccx/run-ccx.sh \
 	tests/bench/process-time.sh tests/bench/size-scaling.sh \
 	tests/bench/quantity-cost.sh tests/bench/study-rate.sh \
-	tests/bench/README.md tests/bench/RESULTS.md tests/bench/fe/run-fe.sh
+	tests/bench/README.md tests/bench/RESULTS.md tests/bench/fe/run-fe.sh \
+	tests/bench/fe/run-fe-zoo.sh tests/bench/fe/fe-lib.sh
 bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
 	BENCH='$(abs_top_builddir)/tests/bench/bench$(EXEEXT)' \
@@ -550,14 +551,18 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
 # The beam model against 2-D plane-stress FE of the one-piece hinge
-# (issue 19; needs ccx, Debian calculix-ccx), about 10 minutes.
-bench-fe: tests/bench/fe/hinge2d$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
-	FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
+# (issue 19; needs ccx, Debian calculix-ccx), about 50 minutes; the zoo's
+# other hinges and the welded crossings alone (bench-fe-zoo), about 30.
+FE_ENV = FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
 	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \
-	HINGE2D='$(abs_top_builddir)/tests/bench/fe/hinge2d$(EXEEXT)' \
-	  $(SHELL) $(srcdir)/tests/bench/fe/run-fe.sh \
+	HINGE2D='$(abs_top_builddir)/tests/bench/fe/hinge2d$(EXEEXT)' SHELL='$(SHELL)'
+bench-fe: tests/bench/fe/hinge2d$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	$(FE_ENV) $(SHELL) $(srcdir)/tests/bench/fe/run-fe.sh \
 	  $(abs_top_builddir)/tests/bench/results
-.PHONY: bench-fe
+bench-fe-zoo: tests/bench/fe/hinge2d$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
+	$(FE_ENV) $(SHELL) $(srcdir)/tests/bench/fe/run-fe-zoo.sh \
+	  $(abs_top_builddir)/tests/bench/results
+.PHONY: bench-fe bench-fe-zoo
 # Whole-process cost of `flexzoo run` on the paper's five hinges (paper and
 # converged settings), about 20 s; also part of `make bench`.
 bench-process: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)

@@ -34,8 +34,11 @@ FZ_PLUGIN_DEFINE = {
     "p(1/2) = q(1/2) and the angle between the tangents keeps its reference "
     "value of 90 deg (eq. 10). With graded knots each beam gets a C0 break "
     "at the junction plus a row that keeps its own tangent continuous, so "
-    "the jumps in force and moment there are represented exactly. Body-2 "
-    "reference point: midpoint of B1 and B2 (eq. 16).",
+    "the jumps in force and moment there are represented exactly. With "
+    "model.junctions: elastic (the default) the crossing is one piece of "
+    "material: each beam is stiff over a core 0.18 t either side of the "
+    "weld, from plane-stress FE. Body-2 reference point: midpoint of B1 "
+    "and B2 (eq. 16).",
     params,
     sizeof params / sizeof params[0],
     build,

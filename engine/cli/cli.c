@@ -311,7 +311,7 @@ static int cmd_describe(const options *o) {
   {
     /* What the model keys do to any hinge, and where they were validated
      * (RESULTS.md "Issue 19"). */
-    char text[1536];
+    char text[2048];
     snprintf(text, sizeof text,
              "notch: elasticity (the paper: beam) corrects the bending "
              "stiffness where the thickness varies: the thickness law's "
@@ -326,7 +326,11 @@ static int cmd_describe(const options *o) {
              "to t/L = 0.25), less where the plugin declares a face the "
              "leaf meets obliquely (0.10 t at 45 deg; crosses within 0.3 "
              "%%), a notch's or fillet's end its blank's, from 2-D strips "
-             "(one piece within 0.6 %% to t/rho = 1). section: plane_strain "
+             "(one piece within 0.6 %% to t/rho = 1); where two beams are "
+             "welded across each other the overlap is a stiff core (0.18 t "
+             "each side at 90 deg; within 0.5 %% one piece at 30 to 60 deg "
+             "and t up to 0.07 times an arm, crossing to body; +1.3 %% at "
+             "0.14). section: plane_strain "
              "(the paper: plane_stress) takes E / (1 - nu^2); auto the "
              "modulus between, from the depth over the compliant length "
              "(within 1 %% of 3-D FE from 0.03 to 40 times it).",

@@ -69,6 +69,18 @@ typedef struct fz_model_options {
 #define FZ_ROOT_LENGTH 0.42
 
 /**
+ * Elastic junctions at a welded crossing (the solid cross, a joined
+ * cross-spring): the half-length of the crossing's rigid core along each
+ * beam, over t, where the beams cross at 60, 90 and 120 deg (the angle
+ * between their directions from body 1 to body 2). Calibrated on our
+ * plane-stress FE one piece (RESULTS.md "Issue 19"); the overlap itself
+ * is 0.577, 0.5 and 0.577 t.
+ */
+#define FZ_WELD_CORE_60 0.113
+#define FZ_WELD_CORE_90 0.180
+#define FZ_WELD_CORE_120 0.380
+
+/**
  * The saturation of the slope term of the notch correction
  * (fz_notch_factor, model.notch: elasticity): S = h'^2 / (1 + c h'^2).
  * The leading order (S = h'^2) is derived, not fitted; c is the one

@@ -180,7 +180,12 @@ void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
  * units). */
 static double bending_stiffness(const fz_beam *bm, double s0) {
   const double t = fz_beam_thickness(bm, s0);
-  return bm->E * bm->depth * t * t * t / (12.0 * fz_beam_notch_factor(bm, s0));
+  double EI =
+      bm->E * bm->depth * t * t * t / (12.0 * fz_beam_notch_factor(bm, s0));
+  for (int k = 0; k < bm->ncore; ++k) /* (knots at the cores' ends) */
+    if (s0 > bm->core[k][0] && s0 < bm->core[k][1])
+      EI *= FZ_BEAM_CORE_STIFFEN;
+  return EI;
 }
 
 /* The calibration's strip: the law with every long flat piece shortened to
@@ -886,6 +891,11 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
   bm->notch = sh->notch;
   bm->notch_nu = sh->nu;
   bm->notch_scale = 1.0;
+  bm->ncore = sh->ncore < FZ_BEAM_MAX_CORES ? sh->ncore : FZ_BEAM_MAX_CORES;
+  for (int c = 0; c < bm->ncore; ++c) {
+    bm->core[c][0] = sh->core[c][0] * bm->L;
+    bm->core[c][1] = sh->core[c][1] * bm->L;
+  }
   if (bm->notch && notch_cuts(bm, breaks, nbreaks, singular, nsingular) < 0) {
     fz_beam_clear(bm);
     return fz_error_set(err, -1, "out of memory");

@@ -23,6 +23,12 @@ typedef struct fz_gauss_point {
   double kappa0;     /* reference curvature, 1/mm (0: straight) */
 } fz_gauss_point;
 
+/* Most welded cores on one beam, and how much stiffer in bending they are
+ * than the beam there: rigid to 1e-4 of a core's share of the compliance,
+ * far from what double precision or the KKT system would notice. */
+#define FZ_BEAM_MAX_CORES 8
+#define FZ_BEAM_CORE_STIFFEN 1e4
+
 typedef struct fz_beam {
   int n, p;             /* control points, degree */
   double *knots;        /* n + p + 1 */
@@ -45,6 +51,10 @@ typedef struct fz_beam {
   double *cuts;       /* s0 (mm) of the law's breaks, ends included, sorted:
                          F's differences stay within one piece */
   int ncuts;
+  /* Welded crossings (junctions: elastic): s0 ranges (mm) where the
+   * section runs along another beam, EI times FZ_BEAM_CORE_STIFFEN. */
+  double core[FZ_BEAM_MAX_CORES][2];
+  int ncore;
   char label[16];
   fz_thickness_fn thickness; /* NULL: constant */
   double thickness_const;
@@ -99,6 +109,8 @@ typedef struct fz_beam_shape {
   double ext[2];
   int notch; /* 1: EI corrected to 2-D elasticity (fz_notch_factor) */
   double nu; /* Poisson's ratio of the section's in-plane law */
+  int ncore; /* welded cores (fz_beam.core), as fractions of the length */
+  double core[FZ_BEAM_MAX_CORES][2];
 } fz_beam_shape;
 
 int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,

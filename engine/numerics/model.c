@@ -651,11 +651,90 @@ static int extend_at_junctions(fz_builder *b, const fz_model *m, double nu,
   return 0;
 }
 
+/* Near-parallel beams joined rigidly have no crossing to give a core. */
+#define FZ_WELD_MIN_SIN 0.25
+
+/* The rigid core of a welded crossing of two beams of thickness t, as
+ * its half-length along each centre line over t, at the angle gamma
+ * between the beams' directions (each from its start to its end; for the
+ * crosses, from body 1 to body 2). The overlap on the centre line is
+ * t / (2 sin gamma); the core is the part of it that bends next to
+ * nothing. From our plane-stress FE of welded crosses in one piece with
+ * their bodies (tests/bench/fe/hinge2d solid-cross, HINGE2D_ANGLE 30, 45
+ * and 60 deg: gamma = 60, 90, 120 deg; gap 20, t 1, the mesh extrapolated
+ * from three), each value the one that gives the FE's stiffness; linear in
+ * gamma between them and held beyond. It takes in the shear the beams do
+ * not model (RESULTS.md "Issue 19"). */
+static double weld_core(double gamma_deg) {
+  static const double gm[] = {60.0, 90.0, 120.0},
+                      core[] = {FZ_WELD_CORE_60, FZ_WELD_CORE_90,
+                                FZ_WELD_CORE_120};
+  const int n = (int)(sizeof gm / sizeof gm[0]);
+  if (!(gamma_deg > gm[0]))
+    return core[0];
+  for (int k = 1; k < n; ++k)
+    if (gamma_deg <= gm[k])
+      return core[k - 1] + (core[k] - core[k - 1]) * (gamma_deg - gm[k - 1]) /
+                               (gm[k] - gm[k - 1]);
+  return core[n - 1];
+}
+
+/* Elastic junctions at a rigid join where two straight beams cross (a
+ * welded cross, joins inside both): across the overlap the section of one
+ * beam runs along the other, so it bends next to nothing there. Each beam
+ * gets a core about the join, weld_core's half-length on each side
+ * (fractions of its extended length, ext as extend_at_junctions left
+ * them); cores[i] for spline i, ncores[i] of them. */
+static void weld_cores(const fz_builder *b, const fz_model *m,
+                       const double (*ext)[2],
+                       double (*cores)[FZ_BEAM_MAX_CORES][2], int *ncores) {
+  for (int i = 0; i < b->nsplines; ++i)
+    ncores[i] = 0;
+  for (int k = 0; k < b->njoins; ++k) {
+    const join_rec *j = &b->joins[k];
+    const int sp[2] = {j->s1, j->s2};
+    const double at[2] = {j->at1, j->at2};
+    double d[2][2], L0[2], L1[2], t[2], sin_g, gamma;
+    if (!j->rigid || b->sweep[j->s1] != 0.0 || b->sweep[j->s2] != 0.0)
+      continue;
+    for (int e = 0; e < 2; ++e) {
+      const fz_spline_spec *s = &b->specs[sp[e]];
+      L0[e] = hypot(s->b[0] - s->a[0], s->b[1] - s->a[1]);
+      d[e][0] = (s->b[0] - s->a[0]) / L0[e];
+      d[e][1] = (s->b[1] - s->a[1]) / L0[e];
+      L1[e] = L0[e] + ext[sp[e]][0] + ext[sp[e]][1];
+      t[e] = law_at(b, m, sp[e],
+                    fmin(L0[e], fmax(0.0, at[e] * L1[e] - ext[sp[e]][0])),
+                    L0[e]);
+    }
+    sin_g = fabs(d[0][0] * d[1][1] - d[0][1] * d[1][0]);
+    if (sin_g < FZ_WELD_MIN_SIN)
+      continue; /* nearly parallel: no crossing to speak of */
+    gamma = acos(fmax(-1.0, fmin(1.0, d[0][0] * d[1][0] + d[0][1] * d[1][1]))) *
+            (180.0 / M_PI);
+    for (int e = 0; e < 2; ++e) {
+      /* the overlap scales with the other beam's thickness, what of it
+       * bends with the beam's own */
+      const double over = 0.5 / sin_g,
+                   half = (over * t[1 - e] - (over - weld_core(gamma)) * t[e]) /
+                          L1[e];
+      if (!(at[e] > 0.0 && at[e] < 1.0) || !(half > 0.0) ||
+          ncores[sp[e]] >= FZ_BEAM_MAX_CORES)
+        continue;
+      cores[sp[e]][ncores[sp[e]]][0] = fmax(0.5 * at[e], at[e] - half);
+      cores[sp[e]][ncores[sp[e]]][1] = fmin(0.5 * (1.0 + at[e]), at[e] + half);
+      ++ncores[sp[e]];
+    }
+  }
+}
+
 static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
                           double depth, const fz_discretization *disc,
                           const fz_model_options *opt, fz_error *err) {
   int i, rc, maxcons;
   double ext[MAX_SPLINES][2] = {{0}}, rot[MAX_SPLINES][2] = {{0}};
+  double cores[MAX_SPLINES][FZ_BEAM_MAX_CORES][2];
+  int ncores[MAX_SPLINES] = {0};
 
   if (b->nsplines == 0)
     return fz_error_set(err, -1, "the plugin built no spline");
@@ -675,6 +754,8 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
                                   ? mat->nu / (1.0 - mat->nu)
                                   : mat->nu,
                               ext, rot);
+  if (opt && opt->junctions == FZ_JUNCTIONS_ELASTIC)
+    weld_cores(b, m, (const double(*)[2])ext, cores, ncores);
   for (i = 0; i < b->nsplines; ++i) { /* the laws' data live with the model */
     m->user_data[i] = b->user[i];
     b->user[i] = NULL;
@@ -683,7 +764,7 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
   m->ndof = 0;
   m->lscale = 0.0;
   for (i = 0; i < b->nsplines; ++i) {
-    fz_beam_break breaks[2 * MAX_ITEMS];
+    fz_beam_break breaks[2 * MAX_ITEMS + 2 * FZ_BEAM_MAX_CORES];
     double singular[MAX_ITEMS];
     int nb = 0, ns = 0;
     for (int k = 0; k < b->njoins; ++k) {
@@ -695,6 +776,11 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
       if (j->s2 == i && j->at2 > 0.0 && j->at2 < 1.0)
         breaks[nb++] = (fz_beam_break){j->at2, disc->degree};
     }
+    /* A welded core's EI jumps at its ends: the curvature does too. */
+    for (int k = 0; k < ncores[i]; ++k)
+      for (int e = 0; e < 2; ++e)
+        breaks[nb++] = (fz_beam_break){
+            cores[i][k][e], disc->degree > 1 ? disc->degree - 1 : 1};
     /* A jump in t^(k) makes the curvature M / EI lose k + 1 derivatives
      * less: the spline keeps C^(k+1) there (multiplicity p - 1 - k). */
     for (int k = 0; k < b->nfeatures; ++k) {
@@ -724,7 +810,7 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
       nb = w;
     }
     {
-      const fz_beam_shape sh = {
+      fz_beam_shape sh = {
           b->depth_factor[i] > 0.0 ? b->depth_factor[i] : 1.0,
           b->law[i],
           m->user_data[i] ? m->user_data[i] : b->user_raw[i],
@@ -735,6 +821,8 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
           opt && opt->section == FZ_SECTION_PLANE_STRAIN
               ? mat->nu / (1.0 - mat->nu)
               : mat->nu};
+      sh.ncore = ncores[i];
+      memcpy(sh.core, cores[i], sizeof sh.core);
       rc = fz_beam_init(&m->beams[i], &b->specs[i], m->params, 1.0, &sh, disc,
                         breaks, nb, singular, ns, err);
     }

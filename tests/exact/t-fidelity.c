@@ -89,6 +89,9 @@ static int run(const char *hinge, const char *model, double *k0, double *t30,
 static void paper_model(void) {
   static const char *hinges[] = {"{plugin: circular}", "{plugin: solid-cross}",
                                  "{plugin: butterfly}"};
+  /* The real part is softer (roots, notches) but for the solid cross,
+   * whose welded crossing is a stiff core the paper's beams bend through. */
+  static const int paper_stiffer[] = {1, 0, 1};
   for (size_t i = 0; i < sizeof hinges / sizeof hinges[0]; ++i) {
     double k1, t1, z1[2], k2, t2, z2[2];
     double kp, tp;
@@ -98,7 +101,7 @@ static void paper_model(void) {
             &k2, &t2, z2) |
         run(hinges[i], PAPER_MODEL, &kp, &tp, NULL);
     tap_ok(rc == 0 && k1 == k2 && t1 == t2 && z1[0] == z2[0] &&
-               z1[1] == z2[1] && kp > k1,
+               z1[1] == z2[1] && (paper_stiffer[i] ? kp > k1 : kp < k1),
            "%s: the default is the real part's model stated explicitly, to "
            "the bit (k(0) %.10g N mm/rad; the paper's %.10g)",
            hinges[i], k1, kp);
@@ -370,7 +373,7 @@ static void notch_fe(void) {
  * the strips at +-beta meeting their vertical faces (HINGE2D_ANGLE). None
  * of these is a calibration point: the blank's root comes from 2-D strips
  * (model.c, blank_root), the oblique root was measured at 15, 30, 45 and
- * 60 deg at gap 20. */
+ * 60 deg at gap 20, the welded core at 30, 45 and 60 deg at gap 20. */
 static void one_piece_fe(void) {
   static const fe_case fe[] = {
       {"{plugin: circular, params: {gap: 20, tmin: 2}}", 2411.311955},
@@ -387,6 +390,16 @@ static void one_piece_fe(void) {
       {"{plugin: cross-spring, params: {gap: 30, thickness: 1, crossing: "
        "0.5, angle: 105}}",
        67.76353121},
+      /* Welded crossings (`hinge2d solid-cross G t elastic 2|4|8 0.3`,
+       * extrapolated in the mesh: tests/bench/fe/run-fe-zoo.sh); the
+       * crossing's core was calibrated at gap 20 (model.c, weld_core). */
+      {"{plugin: solid-cross, params: {gap: 50, thickness: 1}}", 192.0250},
+      {"{plugin: cross-spring, params: {gap: 30, thickness: 1, crossing: "
+       "0.5, angle: 75, joined: 1}}",
+       358.9184},
+      {"{plugin: cross-spring, params: {gap: 30, thickness: 1, crossing: "
+       "0.5, angle: 105, joined: 1}}",
+       282.2224},
   };
   fe_check(fe, sizeof fe / sizeof fe[0],
            "{notch: elasticity, junctions: elastic, section: plane_stress}",

@@ -51,7 +51,9 @@
 
 typedef struct node {
   double x, y;
-  int id; /* after merging */
+  int id;    /* after merging */
+  int group; /* only nodes of one group merge: strips in layers of their own */
+  int body;  /* strips: the body whose face the node is on, -1 none */
 } node;
 
 typedef struct mesh {
@@ -71,6 +73,8 @@ static int add_node(mesh *m, double x, double y) {
   m->n[m->nn].x = x;
   m->n[m->nn].y = y;
   m->n[m->nn].id = m->nn;
+  m->n[m->nn].group = 0;
+  m->n[m->nn].body = -1;
   return m->nn++;
 }
 
@@ -127,8 +131,90 @@ static void block_and_mirror(mesh *m, int nx, int ny, double *xs,
   block(m, nx, ny, xs, y, etas, ctx);
 }
 
+/* A structured block of quad8 elements on the grid of half-steps
+ * us[0..2nu] x ws[0..2nw] mapped by @p map to the plane, its nodes in
+ * @p group; every element counter-clockwise whatever the map's sense.
+ * @p first (or NULL): nodes of another block that the first column takes
+ * instead of its own where >= 0 (a face shared between blocks of groups
+ * that do not merge). Returns the nodes' indices, (2nu + 1) x (2nw + 1) by columns (-1 at the
+ * elements' centres), for the caller to tag faces and free. */
+static int *block_map(mesh *m, int nu, int nw, const double *us,
+                      const double *ws,
+                      void (*map)(double u, double w, const void *ctx,
+                                  double p[2]),
+                      const void *ctx, int group, const int *first) {
+  const int h = 2 * nw + 1;
+  int *id = malloc((size_t)(2 * nu + 1) * h * sizeof *id);
+  for (int i = 0; i <= 2 * nu; ++i)
+    for (int j = 0; j <= 2 * nw; ++j) {
+      double p[2];
+      id[i * h + j] = -1;
+      if (i % 2 && j % 2)
+        continue;
+      if (i == 0 && first && first[j] >= 0) { /* a face shared */
+        id[j] = first[j];
+        continue;
+      }
+      map(us[i], ws[j], ctx, p);
+      id[i * h + j] = add_node(m, p[0], p[1]);
+      m->n[id[i * h + j]].group = group;
+    }
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nw; ++j) {
+      const int a = 2 * i, b = 2 * j;
+      int q[8], *e;
+      double area = 0.0;
+      q[0] = id[a * h + b];
+      q[1] = id[(a + 2) * h + b];
+      q[2] = id[(a + 2) * h + b + 2];
+      q[3] = id[a * h + b + 2];
+      q[4] = id[(a + 1) * h + b];
+      q[5] = id[(a + 2) * h + b + 1];
+      q[6] = id[(a + 1) * h + b + 2];
+      q[7] = id[a * h + b + 1];
+      for (int k = 0; k < 4; ++k) {
+        const node *p0 = &m->n[q[k]], *p1 = &m->n[q[(k + 1) % 4]];
+        area += p0->x * p1->y - p1->x * p0->y;
+      }
+      if (m->ne == m->ecap) {
+        m->ecap = m->ecap ? 2 * m->ecap : 4096;
+        m->el = realloc(m->el, (size_t)m->ecap * sizeof *m->el);
+        if (!m->el)
+          exit(1);
+      }
+      e = m->el[m->ne++];
+      if (area > 0.0)
+        memcpy(e, q, sizeof q);
+      else { /* clockwise: corners 0 3 2 1, mid-sides 41 34 23 12 */
+        const int r[8] = {q[0], q[3], q[2], q[1], q[7], q[6], q[5], q[4]};
+        memcpy(e, r, sizeof r);
+      }
+    }
+  return id;
+}
+
+/* The bilinear map of a quadrilateral: corners at (u, w) = (0,0), (1,0),
+ * (1,1), (0,1). */
+typedef struct quad {
+  double c[4][2];
+} quad;
+static void quad_map(double u, double w, const void *ctx, double p[2]) {
+  const quad *q = ctx;
+  for (int k = 0; k < 2; ++k)
+    p[k] = (1 - u) * (1 - w) * q->c[0][k] + u * (1 - w) * q->c[1][k] +
+           u * w * q->c[2][k] + (1 - u) * w * q->c[3][k];
+}
+
+/* n equal steps of [0, 1] as half-steps (2n + 1 values). */
+static void unit_steps(int n, double *us) {
+  for (int i = 0; i <= 2 * n; ++i)
+    us[i] = (double)i / (2 * n);
+}
+
 static int cmp_xy(const void *pa, const void *pb) {
   const node *a = *(node *const *)pa, *b = *(node *const *)pb;
+  if (a->group != b->group)
+    return a->group < b->group ? -1 : 1;
   if (a->x != b->x)
     return a->x < b->x ? -1 : 1;
   return (a->y > b->y) - (a->y < b->y);
@@ -145,8 +231,12 @@ static void merge(mesh *m, double tol) {
   }
   qsort(s, (size_t)m->nn, sizeof *s, cmp_xy);
   for (int i = 1; i < m->nn; ++i)
-    if (s[i]->x == s[i - 1]->x && s[i]->y == s[i - 1]->y)
+    if (s[i]->group == s[i - 1]->group && s[i]->x == s[i - 1]->x &&
+        s[i]->y == s[i - 1]->y) {
       s[i]->id = s[i - 1]->id;
+      if (s[i]->body >= 0) /* a face node's tag survives the merge */
+        m->n[s[i]->id].body = s[i]->body;
+    }
   free(s);
 }
 
@@ -160,7 +250,9 @@ enum {
   K_PARABOLIC,
   K_CROSS,
   K_HYPERBOLIC,
-  K_TRAPEZOID
+  K_TRAPEZOID,
+  K_XWELD,
+  K_STRIPS /* three-leaf, arc-leaf, butterfly: strips between bodies */
 };
 
 typedef struct geo {
@@ -170,7 +262,14 @@ typedef struct geo {
   double a, b;       /* elliptical semi-axes; fillet: b = its radius */
   double slope, off; /* the cross, the trapezoid: tan of its strips' angle
                         to the x axis, their centre lines' offset at x = 0 */
+  double c[5];       /* strips: the command line's numbers */
 } geo;
+
+/* The kinds with a varying thickness: a neck, its surface's Kt. */
+static int is_notch(int kind) {
+  return kind == K_CIRCULAR || kind == K_ELLIPTICAL || kind == K_FILLET ||
+         kind == K_PARABOLIC || kind == K_HYPERBOLIC;
+}
 
 /* Half-height of the profile at x (|x| <= R): circle, ellipse, or a flat
  * with quarter-circle fillets of radius b at both ends. */
@@ -374,6 +473,37 @@ static double y_flat(double x, double eta, const void *ctx) {
   return eta * ((const geo *)ctx)->H * 0.5;
 }
 
+/* The solid cross: the two strips welded where they cross, one piece of
+ * material: the crossing (a rhombus, a square at 45 deg) and four arms out
+ * to the faces x = -+c, each a quadrilateral whose rows run along its
+ * strip; columns about @p step apart, ny rows across. */
+static void xweld(mesh *m, const geo *g, double c, int ny, double step) {
+  const double s = g->slope, h2 = 0.5 * g->H, sc = s * c;
+  /* the crossing's corners: bottom, right, top, left */
+  const double B0[2] = {0.0, -h2}, Rv[2] = {h2 / s, 0.0}, Tv[2] = {0.0, h2},
+               Lv[2] = {-h2 / s, 0.0};
+  const quad q[5] = {
+      {{{B0[0], B0[1]}, {Rv[0], Rv[1]}, {Tv[0], Tv[1]}, {Lv[0], Lv[1]}}},
+      /* rising, right: from the crossing's side R-T out to x = c */
+      {{{Rv[0], Rv[1]}, {c, sc - h2}, {c, sc + h2}, {Tv[0], Tv[1]}}},
+      /* rising, left: from x = -c in to the side B-L */
+      {{{-c, -sc - h2}, {B0[0], B0[1]}, {Lv[0], Lv[1]}, {-c, -sc + h2}}},
+      /* falling, right: from the side B-R out to x = c */
+      {{{B0[0], B0[1]}, {c, -sc - h2}, {c, -sc + h2}, {Rv[0], Rv[1]}}},
+      /* falling, left: from x = -c in to the side L-T */
+      {{{-c, sc - h2}, {Lv[0], Lv[1]}, {Tv[0], Tv[1]}, {-c, sc + h2}}}};
+  const int na = (int)ceil(c / step);
+  double *ua = malloc((size_t)(2 * na + 1) * sizeof *ua),
+         *wr = malloc((size_t)(2 * ny + 1) * sizeof *wr);
+  unit_steps(na, ua);
+  unit_steps(ny, wr);
+  free(block_map(m, ny, ny, wr, wr, quad_map, &q[0], 0, NULL));
+  for (int k = 1; k < 5; ++k)
+    free(block_map(m, na, ny, ua, wr, quad_map, &q[k], 0, NULL));
+  free(ua);
+  free(wr);
+}
+
 /* Stations from a to b, first step h0 growing by @p growth up to hmax,
  * as half-steps (2n + 1 values); returns n. */
 static int stations(double a, double b, double h0, double growth, double hmax,
@@ -398,6 +528,173 @@ static int stations(double a, double b, double h0, double growth, double hmax,
   }
   xs[2 * n] = pts[n];
   return n;
+}
+
+/* ---- strips between bodies: three-leaf, arc-leaf, butterfly ---------- */
+
+/* A strip of thickness t along a straight or circular centre line from a
+ * to b, its ends on bodies (0 fixed, 1 driven, 2.. free rigid bodies). */
+typedef struct strip {
+  double a[2], b[2];
+  double sweep; /* the tangent's turn from a to b, rad (> 0: bulging to the
+                   right of a -> b, as arc-leaf's); 0 straight */
+  double t;
+  int body[2]; /* a's, b's */
+} strip;
+
+static double strip_length(const strip *st) {
+  const double G = hypot(st->b[0] - st->a[0], st->b[1] - st->a[1]);
+  return st->sweep == 0.0 ? G : G * 0.5 * st->sweep / sin(0.5 * st->sweep);
+}
+
+/* The centre line at u in [0, 1]: the point p and the unit tangent d. */
+static void strip_at(const strip *st, double u, double p[2], double d[2]) {
+  const double cx = st->b[0] - st->a[0], cy = st->b[1] - st->a[1];
+  const double G = hypot(cx, cy), ex = cx / G, ey = cy / G;
+  const double al = st->sweep;
+  double x, y, dx, dy;
+  if (al == 0.0) {
+    x = (u - 0.5) * G;
+    y = 0.0;
+    dx = 1.0;
+    dy = 0.0;
+  } else { /* the arc's centre R cos(al/2) to the left of the chord */
+    const double R = 0.5 * G / sin(0.5 * al), phi = al * (u - 0.5);
+    x = R * sin(phi);
+    y = R * (cos(0.5 * al) - cos(phi));
+    dx = cos(phi);
+    dy = sin(phi);
+  }
+  p[0] = 0.5 * (st->a[0] + st->b[0]) + ex * x - ey * y;
+  p[1] = 0.5 * (st->a[1] + st->b[1]) + ey * x + ex * y;
+  d[0] = ex * dx - ey * dy;
+  d[1] = ey * dx + ex * dy;
+}
+
+/* (u along the centre line, w across from 0 to 1) to the plane */
+static void strip_map(double u, double w, const void *ctx, double p[2]) {
+  const strip *st = ctx;
+  double c[2], d[2];
+  strip_at(st, u, c, d);
+  p[0] = c[0] - (w - 0.5) * st->t * d[1];
+  p[1] = c[1] + (w - 0.5) * st->t * d[0];
+}
+
+/* A body's block at a strip's end: u outward along @p out from the end,
+ * v along the strip's normal there. */
+typedef struct end_block {
+  double c[2], out[2], n[2];
+} end_block;
+static void end_block_map(double u, double v, const void *ctx, double p[2]) {
+  const end_block *e = ctx;
+  p[0] = e->c[0] + u * e->out[0] + v * e->n[0];
+  p[1] = e->c[1] + u * e->out[1] + v * e->n[1];
+}
+
+/* Mesh strip @p k (groups 3k + 1 .. 3k + 3: not merged with the other
+ * strips, which lie in layers of their own where they overlap, nor its end
+ * blocks with each other): columns about t / (2 refine) along, ny rows
+ * across. Rigid bodies: its end faces are the bodies'. Elastic: each end
+ * goes into a block of the strip's material, W deep (normal to the end,
+ * the face a local one of the body: the plugins model no outlines) and W
+ * high about the strip, rows and columns graded from the strip, sharing
+ * the strip's end nodes; the block's far face is the body's. */
+static void mesh_strip(mesh *m, const strip *st, int k, int ny, int refine,
+                       int elastic, double W) {
+  const double len = strip_length(st), step = st->t / (2.0 * refine);
+  const int n = (int)ceil(len / step), h = 2 * ny + 1;
+  double *us = malloc((size_t)(2 * n + 1) * sizeof *us), ws[2001];
+  int *id;
+  unit_steps(n, us);
+  unit_steps(ny, ws);
+  id = block_map(m, n, ny, us, ws, strip_map, st, 3 * k + 1, NULL);
+  if (!elastic)
+    for (int j = 0; j < h; ++j) {
+      m->n[id[j]].body = st->body[0];
+      m->n[id[2 * n * h + j]].body = st->body[1];
+    }
+  free(us);
+  if (elastic)
+    for (int end = 0; end < 2; ++end) {
+      end_block e;
+      double d[2], us2[2000], up[2000], vs[8000];
+      int first[8000], nb, nup, nv = 0, *bid;
+      strip_at(st, end ? 1.0 : 0.0, e.c, d);
+      e.out[0] = end ? d[0] : -d[0];
+      e.out[1] = end ? d[1] : -d[1];
+      e.n[0] = -d[1];
+      e.n[1] = d[0];
+      nb = stations(0.0, W, step, 1.2, W / 8, us2, 2000);
+      nup = stations(0.5 * st->t, 0.5 * W, st->t / ny, 1.25, W / 8, up, 2000);
+      for (int j = 2 * nup; j > 0; --j) {
+        first[nv] = -1;
+        vs[nv++] = -up[j];
+      }
+      for (int j = 0; j < 2 * ny; ++j) {
+        first[nv] = id[(end ? 2 * n * h : 0) + j];
+        vs[nv++] = (ws[j] - 0.5) * st->t;
+      }
+      first[nv] = id[(end ? 2 * n * h : 0) + 2 * ny];
+      vs[nv++] = up[0];
+      for (int j = 1; j <= 2 * nup; ++j) {
+        first[nv] = -1;
+        vs[nv++] = up[j];
+      }
+      bid = block_map(m, nb, (nv - 1) / 2, us2, vs, end_block_map, &e,
+                      3 * k + 2 + end, first);
+      for (int j = 0; j < nv; ++j)
+        m->n[bid[2 * nb * nv + j]].body = st->body[end];
+      free(bid);
+    }
+  free(id);
+}
+
+/* The deck of the strips' mesh (2-D): body 0's faces fixed, every other
+ * body a rigid body (ccx's REF and ROT nodes after the mesh's), body 1's
+ * turned by THETA and free to translate, the others free. */
+static void write_deck_strips(FILE *f, const mesh *m, int bodies, double E,
+                              double nu) {
+  fprintf(f, "*NODE\n");
+  for (int i = 0; i < m->nn; ++i)
+    if (m->n[i].id == i)
+      fprintf(f, "%d, %.15g, %.15g\n", i + 1, X0 + m->n[i].x, Y0 + m->n[i].y);
+  for (int b = 1; b < bodies; ++b) { /* REF, ROT: at the centre */
+    fprintf(f, "%d, %.15g, %.15g\n", m->nn + 2 * b - 1, X0, Y0);
+    fprintf(f, "%d, %.15g, %.15g\n", m->nn + 2 * b, X0, Y0);
+  }
+  fprintf(f, "*ELEMENT, TYPE=CPE8, ELSET=EALL\n");
+  for (int e = 0; e < m->ne; ++e) {
+    fprintf(f, "%d", e + 1);
+    for (int k = 0; k < 8; ++k)
+      fprintf(f, ", %d", m->n[m->el[e][k]].id + 1);
+    fputc('\n', f);
+  }
+  for (int b = 0; b < bodies; ++b) {
+    int c = 0;
+    if (b == 0)
+      fprintf(f, "*NSET, NSET=FIX\n");
+    else
+      fprintf(f, "*NSET, NSET=B%d\n", b);
+    for (int i = 0; i < m->nn; ++i)
+      if (m->n[i].id == i && m->n[i].body == b)
+        fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
+    fputc('\n', f);
+  }
+  fprintf(f,
+          "*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
+          "*SOLID SECTION, ELSET=EALL, MATERIAL=M\n1.\n",
+          E, nu);
+  for (int b = 1; b < bodies; ++b)
+    fprintf(f, "*RIGID BODY, NSET=B%d, REF NODE=%d, ROT NODE=%d\n", b,
+            m->nn + 2 * b - 1, m->nn + 2 * b);
+  fprintf(f, "*BOUNDARY\nFIX, 1, 2, 0.\n");
+  for (int b = 1; b < bodies; ++b)
+    fprintf(f, "%d, 3, 3, 0.\n%d, 1, 2, 0.\n", m->nn + 2 * b - 1,
+            m->nn + 2 * b);
+  fprintf(f,
+          "%d, 3, 3, %.17g\n*STEP\n*STATIC\n*NODE PRINT, NSET=FIX\nRF\n"
+          "*END STEP\n",
+          m->nn + 2, THETA);
 }
 
 /* The notch's stations from -R to R: steps of c h(x), h the half-height,
@@ -448,7 +745,7 @@ int main(int argc, char **argv) {
                      : 8,
             levels = depth > 0.0 ? 2 * nz + 1 : 1;
   geo g = {0};
-  int elastic, refine, ny, np, at;
+  int elastic, refine, ny, np, at, nbodies = 2;
   double nu, k_beam, xl, xr;
   static double xs[20000], etas[2000];
   mesh m = {0};
@@ -462,8 +759,14 @@ int main(int argc, char **argv) {
            : strcmp(kind, "hyperbolic") == 0 ? K_HYPERBOLIC
            : strcmp(kind, "trapezoid") == 0  ? K_TRAPEZOID
            : strcmp(kind, "cross") == 0      ? K_CROSS
+           : strcmp(kind, "solid-cross") == 0 ? K_XWELD
+           : strcmp(kind, "three-leaf") == 0  ? K_STRIPS
+           : strcmp(kind, "arc-leaf") == 0    ? K_STRIPS
+           : strcmp(kind, "butterfly") == 0   ? K_STRIPS
                                              : -1;
-  np = g.kind == K_TRAPEZOID ? 4
+  np = strcmp(kind, "butterfly") == 0 ? 5
+       : g.kind == K_TRAPEZOID       ? 4
+       : g.kind == K_STRIPS          ? 3
        : g.kind == K_ELLIPTICAL || g.kind == K_FILLET ||
                g.kind == K_PARABOLIC || g.kind == K_HYPERBOLIC
            ? 3
@@ -472,7 +775,8 @@ int main(int argc, char **argv) {
     fprintf(stderr,
             "usage: hinge2d leaf L t | circular R t | elliptical a b t | "
             "fillet L t r | parabolic L t H | hyperbolic L t H | cross G t | "
-            "trapezoid G t W1 W2,  then "
+            "trapezoid G t W1 W2 | solid-cross G t | three-leaf L t angle | "
+            "arc-leaf G t sweep | butterfly hub l angle frame_angle t,  then "
             "rigid|elastic [refine] [nu]\n");
     return 2;
   }
@@ -489,6 +793,7 @@ int main(int argc, char **argv) {
     snprintf(shape, sizeof shape, "L %g t %g", g.L, g.t);
     break;
   case K_CROSS:
+  case K_XWELD:
     g.L = atof(argv[2]); /* the gap between the bodies' faces */
     g.t = atof(argv[3]);
     snprintf(shape, sizeof shape, "G %g t %g", g.L, g.t);
@@ -499,6 +804,23 @@ int main(int argc, char **argv) {
     g.a = atof(argv[4]);
     g.b = atof(argv[5]);
     snprintf(shape, sizeof shape, "G %g t %g W1 %g W2 %g", g.L, g.t, g.a, g.b);
+    break;
+  case K_STRIPS:
+    if (depth > 0.0) {
+      fprintf(stderr, "hinge2d: %s: no 3-D mesh\n", kind);
+      return 2;
+    }
+    for (int i = 0; i < np; ++i)
+      g.c[i] = atof(argv[2 + i]);
+    g.t = np == 5 ? g.c[4] : g.c[1];
+    if (np == 5)
+      snprintf(shape, sizeof shape, "hub %g l %g angle %g frame %g t %g",
+               g.c[0], g.c[1], g.c[2], g.c[3], g.c[4]);
+    else
+      snprintf(shape, sizeof shape, "%s %g t %g %s %g",
+               kind[0] == 't' ? "L" : "G", g.c[0], g.c[1],
+               kind[0] == 't' ? "angle" : "sweep", g.c[2]);
+    g.L = g.c[0] + g.c[1] + g.t; /* a size: the merging's tolerance */
     break;
   case K_CIRCULAR:
     g.R = atof(argv[2]);
@@ -528,14 +850,65 @@ int main(int argc, char **argv) {
   ny = 8 * refine; /* elements across the thickness */
   for (int j = 0; j <= 2 * ny; ++j)
     etas[j] = -1.0 + (double)j / ny;
-  if (g.kind == K_CROSS || g.kind == K_TRAPEZOID) {
+  if (g.kind == K_STRIPS) {
+    strip st[8];
+    int ns = 0;
+    if (strcmp(kind, "three-leaf") == 0) { /* the plugin's three leaves */
+      for (int k = 0; k < 3; ++k) {
+        const double phi = (k == 0 ? 0.0 : k == 1 ? 1.0 : -1.0) * g.c[2] *
+                           M_PI / 180.0,
+                     h = 0.5 * g.c[0];
+        const strip s = {{-h * cos(phi), -h * sin(phi)},
+                         {h * cos(phi), h * sin(phi)},
+                         0.0,
+                         g.t,
+                         {0, 1}};
+        st[ns++] = s;
+      }
+    } else if (strcmp(kind, "arc-leaf") == 0) {
+      const strip s = {{-0.5 * g.c[0], 0.0},
+                       {0.5 * g.c[0], 0.0},
+                       g.c[2] * M_PI / 180.0,
+                       g.t,
+                       {0, 1}};
+      st[ns++] = s;
+    } else { /* butterfly: wings 2 (right) and 3 (left), as the plugin */
+      const double r0 = g.c[0], l = g.c[1];
+      for (int side = 0; side < 2; ++side)
+        for (int stage = 0; stage < 2; ++stage)
+          for (int k = 0; k < 2; ++k) {
+            const double ang = (stage ? g.c[3] : g.c[2]) * M_PI / 180.0;
+            const double psi = (side ? M_PI : 0.0) + (k ? -ang : ang);
+            const double dx = cos(psi), dy = sin(psi);
+            const strip s = {{r0 * dx, r0 * dy},
+                             {(r0 + l) * dx, (r0 + l) * dy},
+                             0.0,
+                             g.t,
+                             {stage ? 0 : 1, 2 + side}};
+            st[ns++] = s;
+          }
+    }
+    {
+      /* the blocks' size: HINGE2D_BLOCK thicknesses (default 20), at
+       * most the strip's length */
+      const double nb = getenv("HINGE2D_BLOCK") ? atof(getenv("HINGE2D_BLOCK"))
+                                                : 20.0;
+      for (int k = 0; k < ns; ++k)
+        mesh_strip(&m, &st[k], k, ny, refine, elastic,
+                   fmin(strip_length(&st[k]), nb * st[k].t));
+    }
+    nbodies = strcmp(kind, "butterfly") == 0 ? 4 : 2;
+    xl = xr = 0.0;
+    k_beam = NAN; /* flexzoo's plugin is the reference */
+  } else if (g.kind == K_CROSS || g.kind == K_XWELD ||
+             g.kind == K_TRAPEZOID) {
     /* Two strips rising and falling between the bodies' vertical faces: a
      * cross's overlap without touching (its leaves lie in planes of their
      * own: the falling one's stations are shifted by a hair so that no node
      * of one meets a node of the other), a trapezoid's apart. */
     double beta;
     int nx;
-    if (g.kind == K_CROSS) {
+    if (g.kind == K_CROSS || g.kind == K_XWELD) {
       beta = (getenv("HINGE2D_ANGLE") ? atof(getenv("HINGE2D_ANGLE")) : 45.0) *
              M_PI / 180.0;
       g.off = 0.0;
@@ -548,10 +921,14 @@ int main(int argc, char **argv) {
       nx = stations(-0.5 * g.L, 0.5 * g.L, step, 1.0, step, xs, 20000);
       g.slope = tan(beta);
       g.H = g.t / cos(beta);
-      block(&m, nx, ny, xs, y_rising, etas, &g);
-      for (int i = 1; i < 2 * nx; ++i)
-        xs[i] += 1e-4 * step;
-      block(&m, nx, ny, xs, y_falling, etas, &g);
+      if (g.kind == K_XWELD)
+        xweld(&m, &g, 0.5 * g.L, ny, step);
+      else {
+        block(&m, nx, ny, xs, y_rising, etas, &g);
+        for (int i = 1; i < 2 * nx; ++i)
+          xs[i] += 1e-4 * step;
+        block(&m, nx, ny, xs, y_falling, etas, &g);
+      }
     }
     xl = -0.5 * g.L;
     xr = 0.5 * g.L;
@@ -673,7 +1050,12 @@ int main(int argc, char **argv) {
     return 1;
   fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n", kind, shape,
           elastic ? "elastic" : "rigid", refine, nu);
-  if (depth > 0.0)
+  if (g.kind == K_STRIPS)
+    write_deck_strips(
+        f, &m, nbodies,
+        strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
+        strain ? nu : nu / (1 + nu));
+  else if (depth > 0.0)
     write_deck_3d(f, &m, &g, xl, xr, nu, depth, nz > 64 ? 64 : nz, big);
   else {
     fprintf(f, "*NODE\n");
@@ -705,8 +1087,7 @@ int main(int argc, char **argv) {
         if (m.n[i].id == i && fabs(m.n[i].x - xr) < tol)
           fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
       fputc('\n', f);
-      if (g.kind != K_LEAF && g.kind != K_CROSS &&
-          g.kind != K_TRAPEZOID) { /* the upper surface, Kt */
+      if (is_notch(g.kind)) { /* the upper surface, Kt */
         fprintf(f, "*NSET, NSET=SURF\n");
         c = 0;
         for (int i = 0; i < m.nn; ++i)
@@ -725,8 +1106,7 @@ int main(int argc, char **argv) {
             strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),
             strain ? nu : nu / (1 + nu), m.nn + 1, m.nn + 2, m.nn + 1, m.nn + 2,
             m.nn + 2, THETA,
-            g.kind != K_LEAF && g.kind != K_CROSS && g.kind != K_TRAPEZOID
-                ? "*NODE PRINT, NSET=SURF\nU\n"
+            is_notch(g.kind) ? "*NODE PRINT, NSET=SURF\nU\n"
                 : "");
   }
   fclose(f);
@@ -798,8 +1178,7 @@ int main(int argc, char **argv) {
              "rel %+.6f",
              kind, shape, elastic ? "elastic" : "rigid", refine, nu, m.ne, k_fe,
              k_beam, k_fe / k_beam - 1.0);
-      if (elastic && g.kind != K_LEAF && g.kind != K_CROSS &&
-          g.kind != K_TRAPEZOID)
+      if (elastic && is_notch(g.kind))
         /* the blocks' own bending, a beam's under the pure moment: the
          * bodies', not the hinge's (run-fe.sh takes it out) */
         printf(" C_blank %.10g",

@@ -41,28 +41,7 @@ fzcsv=$out/fe-flexzoo.csv
 : >"$csv"
 : >"$fzcsv"
 
-# flexzoo's runs: case_entry NAME PLUGIN PARAMS MODEL writes one case;
-# scene_run DEPTH TO EVERY QUANTITIES runs the cases on its standard input
-# (E 20000 MPa, nu 0.3, accuracy 1e-8, from 0 deg) into $out/fe/run.
-case_entry() {
-  echo "  - {name: $1, hinge: {plugin: $2, params: {$3}},"
-  echo "     model: {$4}}"
-}
-scene_run() {
-  {
-    echo "flexzoo: 1"
-    echo "defaults:"
-    echo "  material: {E: 20000, nu: 0.3}"
-    echo "  section: {depth: $1}"
-    echo "  discretization: {accuracy: 1e-8}"
-    echo "  drive: {from: 0, to: $2}"
-    echo "  output: {every: $3, quantities: [$4]}"
-    echo "cases:"
-    cat
-  } >"$out/fe/scene.yaml"
-  "$FLEXZOO" run -q --clean "$out/fe/scene.yaml" -o "$out/fe/run" >/dev/null
-}
-PAPER="notch: beam, junctions: rigid, section: plane_stress"
+. "$(dirname "$0")/fe-lib.sh"
 
 # flexzoo GEOMETRY PLUGIN PARAMS T: k(0) in the four model settings, then
 # the largest stress over 6 M / (d t^2) with notch: elasticity (the neck's
@@ -176,7 +155,6 @@ awk -F, -v fecsv="$csv" '
 # 3-D: k(b) / k(plane stress), FE and flexzoo's section: auto.
 fe3d=$out/fe-3d.csv
 : >"$fe3d"
-kfe() { awk '{ for (i = 1; i < NF; ++i) if ($i == "k_fe") print $(i + 1) }'; }
 depth3d() { # depth3d NAME PLUGIN PARAMS KIND ARGS...
   name=$1 plugin=$2 params=$3
   shift 3
@@ -302,3 +280,5 @@ cross_row() { # cross_row BETA GAP PLUGIN PARAMS
   done
 } >>"$out/fe.md"
 cat "$out/fe.md"
+# The zoo's other hinges and the welded crossings: their own tables.
+"${SHELL:-sh}" "$(dirname "$0")/run-fe-zoo.sh" "$out"
