@@ -97,8 +97,15 @@ typedef struct fz_model_options {
 #define FZ_NOTCH_VALIDATED 1.0
 /** The saturation of the stress concentration (fz_notch_kt), fitted to our
  * FE's Kt of necks: 1.0080, 1.0198, 1.0392, 1.0952, 1.1836 at t/rho =
- * 0.04, 0.1, 0.2, 0.5, 1 (DESIGN.md 6.5: 1.008, 1.020, 1.039, 1.18). */
-#define FZ_NOTCH_KT_SAT 0.18
+ * 0.04, 0.1, 0.2, 0.5, 1 (DESIGN.md 6.5: 1.008, 1.020, 1.039, 1.18), with
+ * the window below. */
+#define FZ_NOTCH_KT_SAT 0.20
+/** The stress concentration takes the law's curvature term averaged over
+ * +- this many half-thicknesses: where a fillet's arc meets its flat the
+ * curvature jumps, the surface stress does not (our FE: a fillet's Kt - 1
+ * is 0.79 of a neck's of the same t/r, for t/r 0.1 to 1). Fitted with the
+ * saturation on necks and fillets together (RESULTS.md "Issue 19"). */
+#define FZ_NOTCH_KT_WINDOW 0.28
 /** section: auto: phi = x^3 / (x^3 + A x^2 + B), x the depth over the
  * compliant length (model.c, section_phi); fitted to our 3-D FE. */
 #define FZ_SECTION_A 1.4

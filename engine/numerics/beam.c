@@ -161,16 +161,55 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
   return notch_geometry(bm, s0, g) ? scaled_factor(bm, g) : 1.0;
 }
 
-double fz_notch_kt(double h, double dh, double d2h) {
-  const double K = h * d2h / (1.0 + dh * dh);
+static double kt_of_k(double K) {
   return 1.0 + 0.4 * K / (1.0 + FZ_NOTCH_KT_SAT * fabs(K));
+}
+
+double fz_notch_kt(double h, double dh, double d2h) {
+  return kt_of_k(h * d2h / (1.0 + dh * dh));
+}
+
+/* The law's K = h h'' / (1 + h'^2) at s (0 where the notch model is off). */
+static double law_k(const fz_beam *bm, double s) {
+  double g[3];
+  return notch_geometry(bm, s, g) ? g[0] * g[2] / (1.0 + g[1] * g[1]) : 0.0;
+}
+
+/* K averaged over s0 +- FZ_NOTCH_KT_WINDOW h (h the half-thickness at s0),
+ * within the beam: Gauss-Legendre on each stretch between the law's cuts,
+ * so that it is continuous in s0 where K jumps. */
+static double window_k(const fz_beam *bm, double s0, double h) {
+  static const double x[4] = {0.1834346424956498, 0.5255324099163290,
+                              0.7966664774136267, 0.9602898564975363},
+                      w[4] = {0.3626837833783620, 0.3137066458778873,
+                              0.2223810344533745, 0.1012285362903763};
+  const double a = fmax(0.0, s0 - FZ_NOTCH_KT_WINDOW * h),
+               b = fmin(bm->L, s0 + FZ_NOTCH_KT_WINDOW * h);
+  double sum = 0.0, lo = a;
+  int i = 0;
+  if (!(b > a))
+    return law_k(bm, s0);
+  while (lo < b) {
+    double hi = b, c, r;
+    for (; i < bm->ncuts; ++i)
+      if (bm->cuts[i] > lo) {
+        hi = fmin(b, bm->cuts[i]);
+        break;
+      }
+    c = 0.5 * (lo + hi);
+    r = 0.5 * (hi - lo);
+    for (int k = 0; k < 4; ++k)
+      sum += r * w[k] * (law_k(bm, c - r * x[k]) + law_k(bm, c + r * x[k]));
+    lo = hi;
+  }
+  return sum / (b - a);
 }
 
 void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
   double g[3];
   if (notch_geometry(bm, s0, g)) {
     *F = scaled_factor(bm, g);
-    *kt = fz_notch_kt(g[0], g[1], g[2]);
+    *kt = kt_of_k(window_k(bm, s0, g[0]));
   } else {
     *F = *kt = 1.0;
   }

@@ -156,11 +156,12 @@ double fz_notch_factor(double h, double dh, double d2h, double nu);
  * curvature h'' (model.notch: elasticity): the surface's bending stress
  * over the beam's 6 M / (d t^2),
  *   Kt = 1 + 0.4 K / (1 + FZ_NOTCH_KT_SAT |K|),  K = h h'' / (1 + h'^2),
- * at a neck 1 + t / (5 rho) to first order. Fitted to our plane-stress FE
- * of circular and elliptical necks (t/rho 0.025 to 1, b/a 0.25 to 4: the
- * FE's Kt depends on t/rho alone, to 1e-3) within 0.05 %; at a fillet's
- * start it is high (conservative) by 0.4 % to 1.9 % for t/r 0.1 to 0.5.
- */
+ * at a neck 1 + t / (5 rho) to first order. The beam's own Kt
+ * (fz_beam_notch_at) takes K averaged over +- FZ_NOTCH_KT_WINDOW h about
+ * the point, so that a fillet's jump of curvature onto its flat raises the
+ * stress gradually, as in 2-D elasticity; both fitted to our plane-stress
+ * FE of necks (t/rho 0.025 to 1, b/a 0.25 to 4: the FE's Kt depends on
+ * t/rho alone, to 1e-3) and fillets (t/r 0.1 to 1). */
 double fz_notch_kt(double h, double dh, double d2h);
 
 /** Calibrate the notch correction (model.notch: elasticity; no-op when
@@ -174,9 +175,9 @@ double fz_notch_kt(double h, double dh, double d2h);
  * then the scale is 1 (the local factor alone). */
 double fz_beam_calibrate_notch(fz_beam *bm, double nu, double scale);
 
-/** Both notch factors of the law at s0 (mm), from one evaluation of its
- * geometry: @p F (fz_notch_factor) and @p kt (fz_notch_kt); 1 and 1 when
- * the notch model is off. */
+/** Both notch factors of the law at s0 (mm): @p F (fz_notch_factor) and
+ * @p kt (fz_notch_kt of the law's K averaged over the window); 1 and 1
+ * when the notch model is off. */
 void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt);
 
 /** The reference arc-length fraction sigma(u) in [0, 1] of parameter u. */

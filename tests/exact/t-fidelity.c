@@ -22,8 +22,8 @@
  *   0.3`, RESULTS.md "Issue 19") is met within 1 % where the beam model
  *   is 1.5 % to 7 % too stiff.
  * - The stress concentration (fz_notch_kt) against the same FE's Kt, the
- *   largest surface stress over 6 M / (d t^2): necks within 0.05 %, a
- *   fillet's start above it (conservative) by less than 2 %.
+ *   largest surface stress over 6 M / (d t^2): necks within 0.05 %,
+ *   fillets (t/r 0.2 and 1) within 0.1 % and 0.3 %.
  * - section: auto: plane stress at a small depth, plane strain at a large
  *   one, monotonic between, and a stored table of our 3-D FE (`HINGE2D_DEPTH
  *   = b hinge2d ... rigid 1 0.3`, C3D20, the stiffness per unit depth over
@@ -433,8 +433,11 @@ static void notch_kt(void) {
        5e-4},
       {"{plugin: elliptical, params: {gap: 20, tmin: 1.5, ratio: 2}}", 1.5,
        1.058182, 5e-4, 5e-4},
+      /* fillets: their curvature jumps onto the flat (the window) */
       {"{plugin: filleted-leaf, params: {gap: 20, thickness: 1, fillet: 5}}", 1,
-       1.031063, 0, 0.02},
+       1.031063, 1e-3, 1e-3},
+      {"{plugin: filleted-leaf, params: {gap: 20, thickness: 5, fillet: 5}}", 5,
+       1.144045, 3e-3, 3e-3},
   };
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     const double

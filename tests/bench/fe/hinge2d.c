@@ -12,6 +12,19 @@
  *   hinge2d parabolic L t H BODIES [refine] [nu]   parabolic cuts, neck t,
  *                                                  blank H (Lobontiu's)
  *   hinge2d hyperbolic L t H BODIES [refine] [nu]  hyperbolic cuts, alike
+ *   hinge2d cross G t BODIES [refine] [nu]         two strips at +-beta
+ *                                                  (HINGE2D_ANGLE, default
+ *                                                  45 deg) in layers of
+ *                                                  their own, a gap G
+ *   hinge2d solid-cross G t BODIES [refine] [nu]   the same strips welded:
+ *                                                  one piece where they
+ *                                                  cross
+ *   hinge2d trapezoid G t W1 W2 BODIES [refine] [nu]
+ *   hinge2d three-leaf L t angle BODIES ...        the zoo plugins' layouts,
+ *   hinge2d arc-leaf G t sweep BODIES ...          each end normal to its
+ *   hinge2d butterfly hub l angle frame t BODIES ... leaf (local faces; one
+ *                                                  piece: a block 20 t deep
+ *                                                  and high, HINGE2D_BLOCK)
  *
  * bodies: rigid (the ends clamped in rigid bodies) or elastic (one piece:
  * blocks of the hinge's material, a gap wide, the notch's blank or the

@@ -7,8 +7,9 @@
 #    leaves, between rigid bodies and one piece with blocks of the same
 #    material. Their re-entrant corners make the FE converge slowly (about
 #    the 1st power of the element size), so the stiffness is extrapolated
-#    from refinements 2, 4 and 8 at the observed rate; the mesh error is
-#    refinement 8's distance from it. The rows at gap 20, t 1 and 30, 45,
+#    from refinements 1, 2 and 4 at the observed rate; the mesh error is
+#    refinement 4's distance from it. (From 2, 4 and 8, four times the
+#    cost, the extrapolation moves by 5e-5 at gap 20.) The rows at gap 20, t 1 and 30, 45,
 #    60 deg are weld_core's calibration (engine/numerics/model.c), the
 #    others are not.
 # 2. Strips between bodies whose faces the plugins do not model, each end
@@ -17,7 +18,7 @@
 #    20 t deep and high, in a layer of its own: the leaves overlap without
 #    touching), refinements 2 and 4.
 #
-#   run-fe-zoo.sh RESULTS_DIR     (part of make bench-fe, about 30 minutes;
+#   run-fe-zoo.sh RESULTS_DIR     (part of make bench-fe, about 20 minutes;
 #                                  alone: make bench-fe-zoo)
 #
 # Writes RESULTS_DIR/fe-zoo.csv (hinge2d's lines) and RESULTS_DIR/fe-zoo.md,
@@ -48,14 +49,14 @@ k_pair() {
     "$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)"
 }
 
-# extrapolated BODIES HINGE2D-ARGS...: "k_inf error" from refinements 2, 4,
-# 8 (Richardson at the observed order; k8 itself if the three are not
+# extrapolated BODIES HINGE2D-ARGS...: "k_inf error" from refinements 1, 2,
+# 4 (Richardson at the observed order; k4 itself if the three are not
 # monotone)
 extrapolated() {
   bodies=$1
   shift
   ks=""
-  for r in 2 4 8; do
+  for r in 1 2 4; do
     line=$(HINGE2D_DIR=$out/fe "$HINGE2D" "$@" $bodies $r 0.3) || exit 1
     echo "$line" >>"$csv"
     ks="$ks $(echo "$line" | kfe)"
