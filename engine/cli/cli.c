@@ -328,9 +328,9 @@ static int cmd_describe(const options *o) {
              "%%), a notch's or fillet's end its blank's, from 2-D strips "
              "(one piece within 0.6 %% to t/rho = 1); where two beams are "
              "welded across each other the overlap is a stiff core (0.18 t "
-             "each side at 90 deg; within 0.5 %% one piece at 30 to 60 deg "
-             "and t up to 0.07 times an arm, crossing to body; +1.3 %% at "
-             "0.14). section: plane_strain "
+             "each side where they cross at 90 deg; one piece within 0.5 %% "
+             "for 60 to 120 deg between them and t up to 0.07 times an arm, "
+             "crossing to body; +1.3 %% at 0.14). section: plane_strain "
              "(the paper: plane_stress) takes E / (1 - nu^2); auto the "
              "modulus between, from the depth over the compliant length "
              "(within 1 %% of 3-D FE from 0.03 to 40 times it).",

@@ -66,7 +66,8 @@ double fz_model_spline_length(const fz_model *m, int i);
 /** Thickness law of spline @p i at reference arc length s0, mm. */
 double fz_model_spline_thickness(const fz_model *m, int i, double s0);
 /** The model's bending stiffness at s0, N·mm²: E·depth·t³/12, over the
- * notch correction F with model.notch: elasticity (fz_notch_factor). */
+ * notch correction F with model.notch: elasticity (fz_notch_factor), and
+ * 1e4 times that in a welded crossing's core (junctions: elastic). */
 double fz_model_spline_EI(const fz_model *m, int i, double s0);
 
 /** Where spline @p i's thickness law is thinnest and thickest, over the

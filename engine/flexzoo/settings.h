@@ -73,8 +73,8 @@ typedef struct fz_model_options {
  * cross-spring): the half-length of the crossing's rigid core along each
  * beam, over t, where the beams cross at 60, 90 and 120 deg (the angle
  * between their directions from body 1 to body 2). Calibrated on our
- * plane-stress FE one piece (RESULTS.md "Issue 19"); the overlap itself
- * is 0.577, 0.5 and 0.577 t.
+ * plane-stress FE one piece (RESULTS.md "Issue 19"); the half-overlap
+ * on the centre line, t / (2 sin gamma), is 0.577, 0.5 and 0.577 t.
  */
 #define FZ_WELD_CORE_60 0.113
 #define FZ_WELD_CORE_90 0.180

@@ -217,13 +217,15 @@ void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
 
 /* E d t^3 / (12 F) at s0: the section's bending stiffness (in the beam's
  * units). */
-static double bending_stiffness(const fz_beam *bm, double s0) {
+double fz_beam_bending_stiffness(const fz_beam *bm, double s0) {
   const double t = fz_beam_thickness(bm, s0);
   double EI =
       bm->E * bm->depth * t * t * t / (12.0 * fz_beam_notch_factor(bm, s0));
   for (int k = 0; k < bm->ncore; ++k) /* (knots at the cores' ends) */
-    if (s0 > bm->core[k][0] && s0 < bm->core[k][1])
-      EI *= FZ_BEAM_CORE_STIFFEN;
+    if (s0 > bm->core[k][0] && s0 < bm->core[k][1]) {
+      EI *= FZ_BEAM_CORE_STIFFEN; /* once, where two cores overlap */
+      break;
+    }
   return EI;
 }
 
@@ -365,7 +367,7 @@ double fz_beam_calibrate_notch(fz_beam *bm, double nu, double scale) {
     bm->notch_scale = scale;
   for (int k = 0; k < bm->ngauss; ++k)
     if (!bm->gp[k].membrane_only)
-      bm->gp[k].EI = bending_stiffness(bm, bm->gp[k].s0);
+      bm->gp[k].EI = fz_beam_bending_stiffness(bm, bm->gp[k].s0);
   for (int k = 0; k < bm->nsamples; ++k)
     fz_beam_notch_at(bm, bm->samples[k].s0, &bm->samples[k].F,
                      &bm->samples[k].kt);
@@ -1065,7 +1067,7 @@ int fz_beam_init(fz_beam *bm, const fz_spline_spec *spec, const double *params,
           t = fz_beam_thickness(bm, g->s0);
           /* With a membrane rule, each point carries one of the terms. */
           g->EA = (qm && rule == 0) ? 0.0 : E * depth * t;
-          g->EI = rule == 1 ? 0.0 : bending_stiffness(bm, g->s0);
+          g->EI = rule == 1 ? 0.0 : fz_beam_bending_stiffness(bm, g->s0);
         }
       }
     }

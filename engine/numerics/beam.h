@@ -123,6 +123,10 @@ void fz_beam_clear(fz_beam *bm);
 /** Thickness (mm) at reference arc length s0 (mm). */
 double fz_beam_thickness(const fz_beam *bm, double s0);
 
+/** The section's bending stiffness at s0 (mm), E d t^3 / (12 F) in the
+ * beam's units, times FZ_BEAM_CORE_STIFFEN inside a welded core. */
+double fz_beam_bending_stiffness(const fz_beam *bm, double s0);
+
 /**
  * The factor F (> 0.499) by which 2-D elasticity makes a beam of varying
  * thickness more compliant in bending than its thickness law says

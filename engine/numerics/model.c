@@ -684,7 +684,10 @@ static double weld_core(double gamma_deg) {
  * beam runs along the other, so it bends next to nothing there. Each beam
  * gets a core about the join, weld_core's half-length on each side
  * (fractions of its extended length, ext as extend_at_junctions left
- * them); cores[i] for spline i, ncores[i] of them. */
+ * them); cores[i] for spline i, ncores[i] of them. The angle is taken
+ * between the directions from each beam's end on body 1 (its clamps say
+ * which). With knots: uniform the core's ends are no knots (as a join is
+ * not), and the jump of EI inside a span slows the convergence. */
 static void weld_cores(const fz_builder *b, const fz_model *m,
                        const double (*ext)[2],
                        double (*cores)[FZ_BEAM_MAX_CORES][2], int *ncores) {
@@ -695,13 +698,21 @@ static void weld_cores(const fz_builder *b, const fz_model *m,
     const int sp[2] = {j->s1, j->s2};
     const double at[2] = {j->at1, j->at2};
     double d[2][2], L0[2], L1[2], t[2], sin_g, gamma;
-    if (!j->rigid || b->sweep[j->s1] != 0.0 || b->sweep[j->s2] != 0.0)
-      continue;
+    if (!j->rigid || b->sweep[j->s1] != 0.0 || b->sweep[j->s2] != 0.0 ||
+        !(at[0] > 0.0 && at[0] < 1.0 && at[1] > 0.0 && at[1] < 1.0))
+      continue; /* (a T-join, one beam ending on the other: no crossing) */
     for (int e = 0; e < 2; ++e) {
       const fz_spline_spec *s = &b->specs[sp[e]];
+      double dir = 1.0; /* from its end on body 1 towards body 2 */
+      for (int c = 0; c < b->nclamps; ++c)
+        if (b->clamps[c].spline == sp[e] &&
+            ((b->clamps[c].end == FZ_START &&
+              b->clamps[c].body == FZ_BODY_DRIVEN) ||
+             (b->clamps[c].end == FZ_END && b->clamps[c].body == FZ_BODY_FIXED)))
+          dir = -1.0;
       L0[e] = hypot(s->b[0] - s->a[0], s->b[1] - s->a[1]);
-      d[e][0] = (s->b[0] - s->a[0]) / L0[e];
-      d[e][1] = (s->b[1] - s->a[1]) / L0[e];
+      d[e][0] = dir * (s->b[0] - s->a[0]) / L0[e];
+      d[e][1] = dir * (s->b[1] - s->a[1]) / L0[e];
       L1[e] = L0[e] + ext[sp[e]][0] + ext[sp[e]][1];
       t[e] = law_at(b, m, sp[e],
                     fmin(L0[e], fmax(0.0, at[e] * L1[e] - ext[sp[e]][0])),
@@ -718,8 +729,7 @@ static void weld_cores(const fz_builder *b, const fz_model *m,
       const double over = 0.5 / sin_g,
                    half = (over * t[1 - e] - (over - weld_core(gamma)) * t[e]) /
                           L1[e];
-      if (!(at[e] > 0.0 && at[e] < 1.0) || !(half > 0.0) ||
-          ncores[sp[e]] >= FZ_BEAM_MAX_CORES)
+      if (!(half > 0.0) || ncores[sp[e]] >= FZ_BEAM_MAX_CORES)
         continue;
       cores[sp[e]][ncores[sp[e]]][0] = fmax(0.5 * at[e], at[e] - half);
       cores[sp[e]][ncores[sp[e]]][1] = fmin(0.5 * (1.0 + at[e]), at[e] + half);
@@ -733,7 +743,7 @@ static int model_finalize(fz_model *m, fz_builder *b, const fz_material *mat,
                           const fz_model_options *opt, fz_error *err) {
   int i, rc, maxcons;
   double ext[MAX_SPLINES][2] = {{0}}, rot[MAX_SPLINES][2] = {{0}};
-  double cores[MAX_SPLINES][FZ_BEAM_MAX_CORES][2];
+  double cores[MAX_SPLINES][FZ_BEAM_MAX_CORES][2] = {{{0}}};
   int ncores[MAX_SPLINES] = {0};
 
   if (b->nsplines == 0)
@@ -1170,9 +1180,7 @@ double fz_model_spline_thickness(const fz_model *m, int i, double s0) {
   return fz_beam_thickness(&m->beams[i], s0);
 }
 double fz_model_spline_EI(const fz_model *m, int i, double s0) {
-  const double t = fz_beam_thickness(&m->beams[i], s0);
-  return m->stiff * m->beams[i].depth * t * t * t /
-         (12.0 * fz_beam_notch_factor(&m->beams[i], s0));
+  return m->stiff * fz_beam_bending_stiffness(&m->beams[i], s0);
 }
 
 void fz_model_spline_law_range(const fz_model *m, int i, double *f0,
