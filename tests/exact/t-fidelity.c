@@ -2,12 +2,14 @@
  * `model: {notch, junctions, section}`.
  *
  * - The default is `{notch: elasticity, junctions: elastic, section:
- *   auto}`, row for row, and stiffer than the paper's model.
+ *   auto}`, row for row, and softer than the paper's model (stiffer for
+ *   the solid cross: its welded core).
  * - Elastic junctions: every clamped end lengthened by FZ_ROOT_LENGTH t,
  *   so a leaf's stiffness is EI / (L + 2 FZ_ROOT_LENGTH t) exactly (the
  *   pure-moment solution of the longer beam), tending to EI/L as t/L -> 0,
  *   continuous and monotonic in t/L; a notch's ends are thick, so it
- *   hardly changes.
+ *   hardly changes. A welded crossing's core is continuous in the angle
+ *   between the leaves and grows with it.
  * - Against 2-D plane-stress finite elements of leaves built into blocks
  *   of their own material (a stored table: our bench,
  *   tests/bench/fe/hinge2d, CalculiX CPE8, `hinge2d leaf L 1 elastic 6`,
@@ -142,6 +144,57 @@ static void leaf_junctions(void) {
          "leaf, elastic junctions: k L / EI rises monotonically as t/L falls "
          "and tends to 1 (%.6f at t/L = 0.001)",
          prev);
+}
+
+/* The welded core (junctions: elastic) against the angle between the
+ * leaves of a joined cross-spring: continuous through weld_core's table
+ * points (60, 90, 120 deg) and across its ends; its share of k grows with
+ * the angle, as the table's core does; the free cross-spring has none. */
+static void weld_core_continuous(void) {
+  static const double ang[] = {60, 90, 120};
+  double worst = 0, share[3] = {0};
+  int ok = 1;
+  for (int i = 0; i < 3; ++i) {
+    double k[3], kp, kfree, tq;
+    for (int j = 0; j < 3; ++j) {
+      char hinge[160];
+      snprintf(hinge, sizeof hinge,
+               "{plugin: cross-spring, params: {gap: 20, thickness: 1, "
+               "angle: %.17g, joined: 1}}",
+               ang[i] + 0.01 * (j - 1));
+      ok &= run(hinge, "{notch: beam, junctions: elastic, section: "
+                       "plane_stress}",
+                &k[j], &tq, NULL) == 0;
+      if (j == 1) {
+        char free_[160];
+        ok &= run(hinge, PAPER_MODEL, &kp, &tq, NULL) == 0;
+        snprintf(free_, sizeof free_,
+                 "{plugin: cross-spring, params: {gap: 20, thickness: 1, "
+                 "angle: %.17g, joined: 0}}",
+                 ang[i]);
+        {
+          double ke, kr;
+          ok &= run(free_, "{notch: beam, junctions: elastic, section: "
+                           "plane_stress}",
+                    &ke, &tq, NULL) == 0 &&
+                run(free_, "{notch: beam, junctions: rigid, section: "
+                           "plane_stress}",
+                    &kr, &tq, NULL) == 0;
+          kfree = ke / kr; /* the roots alone */
+        }
+        share[i] = k[1] / kp / kfree - 1; /* the core's, roughly */
+      }
+    }
+    /* a step in k at the point: the mean of the neighbours against it
+     * (the table's kinks give 1e-5 over 0.01 deg; a step of 2e-4 would
+     * show) */
+    worst = fmax(worst, fabs(0.5 * (k[0] + k[2]) / k[1] - 1));
+  }
+  tap_ok(ok && worst < 1e-4 && share[0] > 0 && share[1] > share[0] &&
+             share[2] > share[1],
+         "joined cross-spring, elastic junctions: k continuous at 60, 90, "
+         "120 deg (%.1g); the core stiffens it by about %.1f, %.1f, %.1f %%",
+         worst, 100 * share[0], 100 * share[1], 100 * share[2]);
 }
 
 /* 2-D plane-stress FE of a leaf (t = 1 mm, depth 1 mm, E = 20000 MPa,
@@ -520,6 +573,7 @@ int main(void) {
     return tap_done();
   paper_model();
   leaf_junctions();
+  weld_core_continuous();
   leaf_fe();
   notch_junctions();
   plane_strain();
