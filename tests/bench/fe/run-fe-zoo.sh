@@ -15,10 +15,10 @@
 # 2. Strips between bodies whose faces the plugins do not model, each end
 #    normal to its leaf: three-leaf, arc-leaf and butterfly, rigid bodies
 #    (end faces tied) and one piece (each end in a block of the material
-#    20 t deep and high, in a layer of its own: the leaves overlap without
-#    touching), refinements 2 and 4.
+#    20 t deep and high, at most the leaf's length, in a layer of its own:
+#    the leaves overlap without touching), refinements 2 and 4.
 #
-#   run-fe-zoo.sh RESULTS_DIR     (part of make bench-fe, about 20 minutes;
+#   run-fe-zoo.sh RESULTS_DIR     (part of make bench-fe, about 8 minutes;
 #                                  alone: make bench-fe-zoo)
 #
 # Writes RESULTS_DIR/fe-zoo.csv (hinge2d's lines) and RESULTS_DIR/fe-zoo.md,
@@ -50,8 +50,8 @@ k_pair() {
 }
 
 # extrapolated BODIES HINGE2D-ARGS...: "k_inf error" from refinements 1, 2,
-# 4 (Richardson at the observed order; k4 itself if the three are not
-# monotone)
+# 4 (Richardson at the observed order; k4 itself, the spread its error,
+# if the three do not converge monotonically)
 extrapolated() {
   bodies=$1
   shift
@@ -62,10 +62,12 @@ extrapolated() {
     ks="$ks $(echo "$line" | kfe)"
   done
   echo $ks | awk '{ d1 = $1 - $2; d2 = $2 - $3
-    if (d1 * d2 > 0 && d1 / d2 > 1) {
+    # an order below 0.4 (ratio 1.3) would blow the correction up
+    if (d1 * d2 > 0 && d1 / d2 > 1.3) {
       p = log(d1 / d2) / log(2); k = $3 - d2 / (2 ^ p - 1)
-    } else k = $3
-    e = ($3 - k) / k; if (e < 0) e = -e
+      e = ($3 - k) / k
+    } else { k = $3; e = ($3 - $1) / $3 } # not monotone: the whole spread
+    if (e < 0) e = -e
     printf "%.10g %.1e\n", k, e }'
 }
 

@@ -5,7 +5,8 @@
 # mesh refinements 2 and 4 (their difference is the FE's own error), and
 # flexzoo itself on the same geometry in four model settings.
 #
-#   run-fe.sh RESULTS_DIR        (make bench-fe; about 10 minutes)
+#   run-fe.sh RESULTS_DIR        (make bench-fe; about 25 minutes with
+#                                run-fe-zoo.sh, which it runs last)
 #
 # The crosses and the trapezoid (last tables): rigid bodies and one piece,
 # the leaves meeting the faces at 15 to 60 deg.
@@ -281,4 +282,4 @@ cross_row() { # cross_row BETA GAP PLUGIN PARAMS
 } >>"$out/fe.md"
 cat "$out/fe.md"
 # The zoo's other hinges and the welded crossings: their own tables.
-"${SHELL:-sh}" "$(dirname "$0")/run-fe-zoo.sh" "$out"
+sh "$(dirname "$0")/run-fe-zoo.sh" "$out"
