@@ -985,6 +985,30 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
   return fz_model_new_opts(type, params, mat, depth, disc, NULL, err);
 }
 
+/* The longest stretch of spline i between the sites where it is joined
+ * to other splines (its ends included), as a fraction: a welded cross's
+ * arm bends between the body and the crossing, as a leaf between its
+ * clamps. */
+static double free_stretch(const fz_model *m, int i) {
+  double f[2 * MAX_ITEMS + 2], best = 0.0;
+  int n = 0;
+  f[n++] = 0.0;
+  f[n++] = 1.0;
+  for (int c = 0; c < m->ncons && n < 2 * MAX_ITEMS + 2; ++c) {
+    const fz_constraint *cn = &m->cons[c];
+    if (cn->type != FZ_C_POINT || cn->s1.spline == cn->s2.spline)
+      continue;
+    if (cn->s1.spline == i)
+      f[n++] = fz_beam_fraction(&m->beams[i], cn->s1.u);
+    else if (cn->s2.spline == i)
+      f[n++] = fz_beam_fraction(&m->beams[i], cn->s2.u);
+  }
+  qsort(f, (size_t)n, sizeof f[0], cmp_double);
+  for (int k = 1; k < n; ++k)
+    best = fmax(best, f[k] - f[k - 1]);
+  return best;
+}
+
 /* section: auto. The constraint of a deep section, between plane stress
  * (phi = 0) and plane strain (phi = 1), from the depth b over the length
  * of the hinge's compliant region: for a neck of thickness t and root
@@ -992,8 +1016,11 @@ fz_model *fz_model_new(const fz_hinge_type *type, const double *params,
  * neck (a leaf, a filleted leaf), a quarter of its length. Fitted to our
  * 3-D FE (C3D20, tests/bench/fe, RESULTS.md "Issue 19"): circular notches
  * t/R = 0.04 .. 0.4 within 0.2 % and a leaf within 0.6 %, depths 0.3 to
- * 100 mm; an elliptical notch, not fitted, within 0.4 %. One factor for the
- * hinge, from its most compliant beam (the largest int ds / (f t^3)). */
+ * 100 mm; an elliptical notch, not fitted, within 0.4 %, the two-flexure
+ * cross within 0.9 %. A beam welded to another takes a quarter of its
+ * longest stretch between the welds and its ends (the solid cross within
+ * 1.5 %). One factor for the hinge, from its most compliant beam (the
+ * largest int ds / (f t^3)). */
 static double section_phi(const fz_model *m, double depth) {
   double worst = -1.0, phi = 0.0;
   for (int i = 0; i < m->nsplines; ++i) {
@@ -1005,7 +1032,7 @@ static double section_phi(const fz_model *m, double depth) {
       continue;
     worst = nk.flex / bm->depth;
     l = nk.rho < HUGE_VAL ? pow(nk.rho, 0.4) * pow(nk.tmin, 0.6)
-                          : 0.25 * nk.length;
+                          : 0.25 * nk.length * free_stretch(m, i);
     x = depth * bm->depth / l;
     phi = x * x * x / (x * x * x + FZ_SECTION_A * x * x + FZ_SECTION_B);
   }

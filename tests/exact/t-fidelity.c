@@ -525,15 +525,21 @@ static void section_auto(void) {
   static const struct {
     const char *hinge;
     double b, ratio; /* 3-D FE: k(b) / k(plane stress) */
+    double tol;
   } fe[] = {
-      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 3, 1.0104356},
-      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 10, 1.0607953},
-      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 30, 1.0865708},
-      {"{plugin: circular, params: {gap: 20, tmin: 4}}", 10, 1.0217072},
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 3, 1.0104356, 0.01},
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 10, 1.0607953, 0.01},
+      {"{plugin: circular, params: {gap: 20, tmin: 1}}", 30, 1.0865708, 0.01},
+      {"{plugin: circular, params: {gap: 20, tmin: 4}}", 10, 1.0217072, 0.01},
       {"{plugin: elliptical, params: {gap: 20, tmin: 1, ratio: 2}}", 10,
-       1.0675425},
-      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 10, 1.0333498},
-      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 30, 1.0751416},
+       1.0675425, 0.01},
+      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 10, 1.0333498, 0.01},
+      {"{plugin: leaf, params: {gap: 20, thickness: 1}}", 30, 1.0751416, 0.01},
+      {"{plugin: two-flexure-cross, params: {gap: 20, thickness: 1}}", 10,
+       1.02444, 0.01},
+      /* a welded cross: a quarter of an arm, body to crossing (1.5 %) */
+      {"{plugin: solid-cross, params: {gap: 20, thickness: 1}}", 10, 1.0635,
+       0.02},
   };
   {
     const double r0 = k_depth(notch, 0.01, "auto") /
@@ -562,9 +568,11 @@ static void section_auto(void) {
   for (size_t i = 0; i < sizeof fe / sizeof fe[0]; ++i) {
     const double r = k_depth(fe[i].hinge, fe[i].b, "auto") /
                      k_depth(fe[i].hinge, fe[i].b, "plane_stress");
-    tap_ok(fabs(r / fe[i].ratio - 1) < 0.01,
-           "%s %g mm deep: auto raises k by %+.2f %%, 3-D FE by %+.2f %%",
-           fe[i].hinge, fe[i].b, 100 * (r - 1), 100 * (fe[i].ratio - 1));
+    tap_ok(fabs(r / fe[i].ratio - 1) < fe[i].tol,
+           "%s %g mm deep: auto raises k by %+.2f %%, 3-D FE by %+.2f %% "
+           "(within %g %%)",
+           fe[i].hinge, fe[i].b, 100 * (r - 1), 100 * (fe[i].ratio - 1),
+           100 * fe[i].tol);
   }
 }
 

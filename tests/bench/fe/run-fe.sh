@@ -179,6 +179,10 @@ depth3d "circular R 10 t 4" circular "gap: 20, tmin: 4" circular 10 4
 depth3d "elliptical a 10 b 20 t 1" elliptical "gap: 20, tmin: 1, ratio: 2" \
   elliptical 10 20 1
 depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
+# the seed crosses (rigid bodies: the leaves clamped at the vertical faces)
+depth3d "cross G 20 t 1" two-flexure-cross "gap: 20, thickness: 1" cross 20 1
+depth3d "solid-cross G 20 t 1" solid-cross "gap: 20, thickness: 1" \
+  solid-cross 20 1
 {
   echo ""
   echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
