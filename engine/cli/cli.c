@@ -333,8 +333,9 @@ static int cmd_describe(const options *o) {
              "crossing to body; +1.3 %% at 0.14). section: plane_strain "
              "(the paper: plane_stress) takes E / (1 - nu^2); auto the "
              "modulus between, from the depth over the compliant length "
-             "(within 1 %% of 3-D FE from 0.03 to 40 times it, 1.5 %% for a "
-             "welded cross).",
+             "and, for a pre-curved beam, at most sqrt(R t) (within 1 %% of "
+             "3-D FE from 0.03 to 40 times it; 1.5 %% for a welded cross "
+             "and a hyperbolic notch).",
              FZ_NOTCH_VALIDATED, FZ_NOTCH_VALIDATED, FZ_ROOT_LENGTH);
     printf("\nmodel (scenario key model:):\n");
     print_wrapped(text, 2);

@@ -1019,8 +1019,10 @@ static double free_stretch(const fz_model *m, int i) {
  * 100 mm; an elliptical notch, not fitted, within 0.4 %, the two-flexure
  * cross within 0.9 %. A beam welded to another takes a quarter of its
  * longest stretch between the welds and its ends (the solid cross within
- * 1.5 %). One factor for the hinge, from its most compliant beam (the
- * largest int ds / (f t^3)). */
+ * 1.5 %). A pre-curved beam of radius R is a piece of a cylinder's wall,
+ * whose bending across the depth its hoop stretching holds beyond about
+ * sqrt(R t): at most that (an arc of 90 deg within 0.35 %). One factor for
+ * the hinge, from its most compliant beam (the largest int ds / (f t^3)). */
 static double section_phi(const fz_model *m, double depth) {
   double worst = -1.0, phi = 0.0;
   for (int i = 0; i < m->nsplines; ++i) {
@@ -1033,6 +1035,8 @@ static double section_phi(const fz_model *m, double depth) {
     worst = nk.flex / bm->depth;
     l = nk.rho < HUGE_VAL ? pow(nk.rho, 0.4) * pow(nk.tmin, 0.6)
                           : 0.25 * nk.length * free_stretch(m, i);
+    if (bm->sweep != 0.0) /* a curved wall's bending length */
+      l = fmin(l, sqrt(bm->L / fabs(bm->sweep) * nk.tmin));
     x = depth * bm->depth / l;
     phi = x * x * x / (x * x * x + FZ_SECTION_A * x * x + FZ_SECTION_B);
   }

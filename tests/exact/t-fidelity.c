@@ -540,6 +540,12 @@ static void section_auto(void) {
       /* a welded cross: a quarter of an arm, body to crossing (1.5 %) */
       {"{plugin: solid-cross, params: {gap: 20, thickness: 1}}", 10, 1.0635,
        0.02},
+      /* curved leaves: sqrt(R t), the wall's bending length (180 deg is
+       * a hold-out) */
+      {"{plugin: arc-leaf, params: {gap: 20, thickness: 1, sweep: 90}}", 10,
+       1.04775, 0.01},
+      {"{plugin: arc-leaf, params: {gap: 20, thickness: 1, sweep: 180}}", 10,
+       1.05265, 0.01},
   };
   {
     const double r0 = k_depth(notch, 0.01, "auto") /

@@ -380,6 +380,15 @@ static int cmp_x(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* The body whose face node i is on: 0 the fixed one, 1 the driven one,
+ * -1 none; the strips' tags, or the faces x = xl and x = xr. */
+static int face_of(const mesh *m, const geo *g, int i, double xl, double xr,
+                   double tol) {
+  if (g->kind == K_STRIPS)
+    return m->n[i].body;
+  return fabs(m->n[i].x - xl) < tol ? 0 : fabs(m->n[i].x - xr) < tol ? 1 : -1;
+}
+
 /* The 3-D deck (HINGE2D_DEPTH): the 2-D mesh extruded into C3D20 bricks
  * through half the depth, z from 0 (the mid-plane, symmetric: u_z = 0) to
  * b/2 (a free face), the layers finer towards the free face where the
@@ -431,21 +440,20 @@ static void write_deck_3d(FILE *f, const mesh *m, const geo *g, double xl,
   c = 0;
   for (int k = 0; k < levels; ++k)
     for (int i = 0; i < nn; ++i)
-      if (m->n[i].id == i && fabs(m->n[i].x - xl) < tol &&
+      if (m->n[i].id == i && face_of(m, g, i, xl, xr, tol) == 0 &&
           (k % 2 == 0 || !mid[i]))
         fprintf(f, "%d,%s", k * nn + i + 1, ++c % 8 ? "" : "\n");
   fprintf(f, "\n*NSET, NSET=TIE\n");
   c = 0;
   for (int k = 0; k < levels; ++k)
     for (int i = 0; i < nn; ++i)
-      if (m->n[i].id == i && fabs(m->n[i].x - xr) < tol &&
+      if (m->n[i].id == i && face_of(m, g, i, xl, xr, tol) == 1 &&
           (k % 2 == 0 || !mid[i]))
         fprintf(f, "%d,%s", k * nn + i + 1, ++c % 8 ? "" : "\n");
   fprintf(f, "\n*NSET, NSET=ZSYM\n");
   c = 0;
   for (int i = 0; i < nn; ++i) /* (the tied and fixed faces are held) */
-    if (m->n[i].id == i && fabs(m->n[i].x - xl) >= tol &&
-        fabs(m->n[i].x - xr) >= tol)
+    if (m->n[i].id == i && face_of(m, g, i, xl, xr, tol) < 0)
       fprintf(f, "%d,%s", i + 1, ++c % 8 ? "" : "\n");
   fprintf(f,
           "\n*MATERIAL, NAME=M\n*ELASTIC\n%.15g, %.15g\n"
@@ -819,8 +827,8 @@ int main(int argc, char **argv) {
     snprintf(shape, sizeof shape, "G %g t %g W1 %g W2 %g", g.L, g.t, g.a, g.b);
     break;
   case K_STRIPS:
-    if (depth > 0.0) {
-      fprintf(stderr, "hinge2d: %s: no 3-D mesh\n", kind);
+    if (depth > 0.0 && np == 5) { /* (one rigid body in the 3-D deck) */
+      fprintf(stderr, "hinge2d: %s: no 3-D mesh (its wings)\n", kind);
       return 2;
     }
     for (int i = 0; i < np; ++i)
@@ -1063,7 +1071,7 @@ int main(int argc, char **argv) {
     return 1;
   fprintf(f, "** hinge2d %s %s %s refine %d nu %g\n", kind, shape,
           elastic ? "elastic" : "rigid", refine, nu);
-  if (g.kind == K_STRIPS)
+  if (g.kind == K_STRIPS && depth <= 0.0)
     write_deck_strips(
         f, &m, nbodies,
         strain ? E_MOD : E_MOD * (1 + 2 * nu) / ((1 + nu) * (1 + nu)),

@@ -183,6 +183,15 @@ depth3d "leaf L 20 t 1" leaf "gap: 20, thickness: 1" leaf 20 1
 depth3d "cross G 20 t 1" two-flexure-cross "gap: 20, thickness: 1" cross 20 1
 depth3d "solid-cross G 20 t 1" solid-cross "gap: 20, thickness: 1" \
   solid-cross 20 1
+# zoo plugins: a law of its own, three leaves, a curved leaf
+depth3d "hyperbolic L 20 t 1 H 5" hyperbolic "gap: 20, neck: 1, blank: 5" \
+  hyperbolic 20 1 5
+depth3d "three-leaf L 20 t 1 angle 60" three-leaf \
+  "length: 20, thickness: 1, angle: 60" three-leaf 20 1 60
+depth3d "arc-leaf G 20 t 1 sweep 90" arc-leaf \
+  "gap: 20, thickness: 1, sweep: 90" arc-leaf 20 1 90
+depth3d "arc-leaf G 20 t 1 sweep 180" arc-leaf \
+  "gap: 20, thickness: 1, sweep: 180" arc-leaf 20 1 180
 {
   echo ""
   echo "| geometry (mm) | depth, mm | 3-D FE: k / k(plane stress) | section: auto | error |"
