@@ -551,7 +551,7 @@ bench: tests/bench/bench$(EXEEXT) flexzoo$(EXEEXT) $(plugin_LTLIBRARIES)
 	  $(abs_top_builddir)/tests/bench/results
 .PHONY: bench
 # The beam model against 2-D plane-stress FE of the one-piece hinge
-# (issue 19; needs ccx, Debian calculix-ccx), about 25 minutes; the zoo's
+# (issue 19; needs ccx, Debian calculix-ccx), about 40 minutes; the zoo's
 # other hinges and the welded crossings alone (bench-fe-zoo), about 8.
 FE_ENV = FLEXZOO_PLUGIN_PATH='$(abs_top_builddir)/plugins' \
 	FLEXZOO='$(abs_top_builddir)/flexzoo$(EXEEXT)' \

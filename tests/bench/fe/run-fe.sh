@@ -5,7 +5,7 @@
 # mesh refinements 2 and 4 (their difference is the FE's own error), and
 # flexzoo itself on the same geometry in four model settings.
 #
-#   run-fe.sh RESULTS_DIR        (make bench-fe; about 25 minutes with
+#   run-fe.sh RESULTS_DIR        (make bench-fe; about 40 minutes with
 #                                run-fe-zoo.sh, which it runs last)
 #
 # The crosses and the trapezoid (last tables): rigid bodies and one piece,
