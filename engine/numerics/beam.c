@@ -161,12 +161,8 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0) {
   return notch_geometry(bm, s0, g) ? scaled_factor(bm, g) : 1.0;
 }
 
-static double kt_of_k(double K) {
+double fz_notch_kt(double K) {
   return 1.0 + 0.4 * K / (1.0 + FZ_NOTCH_KT_SAT * fabs(K));
-}
-
-double fz_notch_kt(double h, double dh, double d2h) {
-  return kt_of_k(h * d2h / (1.0 + dh * dh));
 }
 
 /* The law's K = h h'' / (1 + h'^2) at s (0 where the notch model is off). */
@@ -209,7 +205,7 @@ void fz_beam_notch_at(const fz_beam *bm, double s0, double *F, double *kt) {
   double g[3];
   if (notch_geometry(bm, s0, g)) {
     *F = scaled_factor(bm, g);
-    *kt = kt_of_k(window_k(bm, s0, g[0]));
+    *kt = fz_notch_kt(window_k(bm, s0, g[0]));
   } else {
     *F = *kt = 1.0;
   }

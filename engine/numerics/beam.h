@@ -156,17 +156,17 @@ double fz_beam_notch_factor(const fz_beam *bm, double s0);
 double fz_notch_factor(double h, double dh, double d2h, double nu);
 
 /**
- * The stress concentration of a surface of half-thickness h, slope h' and
- * curvature h'' (model.notch: elasticity): the surface's bending stress
- * over the beam's 6 M / (d t^2),
- *   Kt = 1 + 0.4 K / (1 + FZ_NOTCH_KT_SAT |K|),  K = h h'' / (1 + h'^2),
+ * The stress concentration of a surface's curvature term K = h h'' /
+ * (1 + h'^2), h its half-thickness (model.notch: elasticity): the
+ * surface's bending stress over the beam's 6 M / (d t^2),
+ *   Kt = 1 + 0.4 K / (1 + FZ_NOTCH_KT_SAT |K|),
  * at a neck 1 + t / (5 rho) to first order. The beam's own Kt
  * (fz_beam_notch_at) takes K averaged over +- FZ_NOTCH_KT_WINDOW h about
  * the point, so that a fillet's jump of curvature onto its flat raises the
  * stress gradually, as in 2-D elasticity; both fitted to our plane-stress
  * FE of necks (t/rho 0.025 to 1, b/a 0.25 to 4: the FE's Kt depends on
  * t/rho alone, to 1e-3) and fillets (t/r 0.1 to 1). */
-double fz_notch_kt(double h, double dh, double d2h);
+double fz_notch_kt(double K);
 
 /** Calibrate the notch correction (model.notch: elasticity; no-op when
  * off) with the in-plane Poisson's ratio @p nu: F on the law's varying

@@ -25,3 +25,15 @@ scene_run() {
 PAPER="notch: beam, junctions: rigid, section: plane_stress"
 # hinge2d's k_fe from its line on the standard input
 kfe() { awk '{ for (i = 1; i < NF; ++i) if ($i == "k_fe") print $(i + 1) }'; }
+
+# k_pair PLUGIN PARAMS: flexzoo's paper model and its elastic junctions,
+# "k_paper k_elastic"
+k_pair() {
+  {
+    case_entry paper $1 "$2" "$PAPER"
+    case_entry real $1 "$2" \
+      "notch: beam, junctions: elastic, section: plane_stress"
+  } | scene_run 1 0.01 0.01 stiffness || exit 1
+  echo "$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)" \
+    "$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)"
+}

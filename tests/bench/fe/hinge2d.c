@@ -92,65 +92,13 @@ static int add_node(mesh *m, double x, double y) {
 }
 
 /* A structured block of quad8 elements on the grid of half-steps
- * xs[0..2nx] x (the y of column i, row j) from @p y. */
-static void block(mesh *m, int nx, int ny, const double *xs,
-                  double (*y)(double x, double eta, const void *ctx),
-                  const double *etas, const void *ctx) {
-  int *id = malloc((size_t)(2 * nx + 1) * (2 * ny + 1) * sizeof *id);
-  for (int i = 0; i <= 2 * nx; ++i)
-    for (int j = 0; j <= 2 * ny; ++j) {
-      id[i * (2 * ny + 1) + j] = -1;
-      if (i % 2 && j % 2)
-        continue; /* quad8: no centre node */
-      id[i * (2 * ny + 1) + j] = add_node(m, xs[i], y(xs[i], etas[j], ctx));
-    }
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      int *e;
-      const int a = 2 * i, b = 2 * j, w = 2 * ny + 1;
-      if (m->ne == m->ecap) {
-        m->ecap = m->ecap ? 2 * m->ecap : 4096;
-        m->el = realloc(m->el, (size_t)m->ecap * sizeof *m->el);
-        if (!m->el)
-          exit(1);
-      }
-      e = m->el[m->ne++];
-      /* counter-clockwise corners, then the mid-sides 12, 23, 34, 41 */
-      e[0] = id[a * w + b];
-      e[1] = id[(a + 2) * w + b];
-      e[2] = id[(a + 2) * w + b + 2];
-      e[3] = id[a * w + b + 2];
-      e[4] = id[(a + 1) * w + b];
-      e[5] = id[(a + 2) * w + b + 1];
-      e[6] = id[(a + 1) * w + b + 2];
-      e[7] = id[a * w + b + 1];
-    }
-  free(id);
-}
-
-/* The block on the stations xs[0..2nx] (x > 0) and its mirror image at -x:
- * a body on either side of the hinge. Leaves xs mirrored. */
-static void block_and_mirror(mesh *m, int nx, int ny, double *xs,
-                             double (*y)(double x, double eta, const void *ctx),
-                             const double *etas, const void *ctx) {
-  block(m, nx, ny, xs, y, etas, ctx);
-  /* mirrored, the stations run right to left: reversed */
-  for (int i = 0; i < nx; ++i) {
-    const double tmp = xs[i];
-    xs[i] = -xs[2 * nx - i];
-    xs[2 * nx - i] = -tmp;
-  }
-  xs[nx] = -xs[nx]; /* the middle one, its own mirror */
-  block(m, nx, ny, xs, y, etas, ctx);
-}
-
-/* A structured block of quad8 elements on the grid of half-steps
  * us[0..2nu] x ws[0..2nw] mapped by @p map to the plane, its nodes in
  * @p group; every element counter-clockwise whatever the map's sense.
  * @p first (or NULL): nodes of another block that the first column takes
  * instead of its own where >= 0 (a face shared between blocks of groups
- * that do not merge). Returns the nodes' indices, (2nu + 1) x (2nw + 1) by columns (-1 at the
- * elements' centres), for the caller to tag faces and free. */
+ * that do not merge). Returns the nodes' indices, (2nu + 1) x (2nw + 1)
+ * by columns (-1 at the elements' centres), for the caller to tag faces and
+ * free. */
 static int *block_map(mesh *m, int nu, int nw, const double *us,
                       const double *ws,
                       void (*map)(double u, double w, const void *ctx,
@@ -204,6 +152,42 @@ static int *block_map(mesh *m, int nu, int nw, const double *us,
       }
     }
   return id;
+}
+
+/* block's grid: column x, row eta at y(x, eta) */
+typedef struct columns {
+  double (*y)(double x, double eta, const void *ctx);
+  const void *ctx;
+} columns;
+static void columns_map(double x, double eta, const void *ctx, double p[2]) {
+  const columns *c = ctx;
+  p[0] = x;
+  p[1] = c->y(x, eta, c->ctx);
+}
+
+/* A structured block of quad8 elements on the grid of half-steps
+ * xs[0..2nx] x (the y of column i, row j) from @p y, in group 0. */
+static void block(mesh *m, int nx, int ny, const double *xs,
+                  double (*y)(double x, double eta, const void *ctx),
+                  const double *etas, const void *ctx) {
+  const columns c = {y, ctx};
+  free(block_map(m, nx, ny, xs, etas, columns_map, &c, 0, NULL));
+}
+
+/* The block on the stations xs[0..2nx] (x > 0) and its mirror image at -x:
+ * a body on either side of the hinge. Leaves xs mirrored. */
+static void block_and_mirror(mesh *m, int nx, int ny, double *xs,
+                             double (*y)(double x, double eta, const void *ctx),
+                             const double *etas, const void *ctx) {
+  block(m, nx, ny, xs, y, etas, ctx);
+  /* mirrored, the stations run right to left: reversed */
+  for (int i = 0; i < nx; ++i) {
+    const double tmp = xs[i];
+    xs[i] = -xs[2 * nx - i];
+    xs[2 * nx - i] = -tmp;
+  }
+  xs[nx] = -xs[nx]; /* the middle one, its own mirror */
+  block(m, nx, ny, xs, y, etas, ctx);
 }
 
 /* The bilinear map of a quadrilateral: corners at (u, w) = (0,0), (1,0),

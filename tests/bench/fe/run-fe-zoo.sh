@@ -37,18 +37,6 @@ command -v "${CCX:-ccx}" >/dev/null 2>&1 || {
 csv=$out/fe-zoo.csv
 : >"$csv"
 
-# k_pair PLUGIN PARAMS: flexzoo's paper model and its elastic junctions,
-# "k_paper k_elastic"
-k_pair() {
-  {
-    case_entry paper $1 "$2" "$PAPER"
-    case_entry real $1 "$2" \
-      "notch: beam, junctions: elastic, section: plane_stress"
-  } | scene_run 1 0.01 0.01 stiffness || exit 1
-  echo "$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)" \
-    "$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)"
-}
-
 # extrapolated BODIES HINGE2D-ARGS...: "k_inf error" from refinements 1, 2,
 # 4 (Richardson at the observed order; k4 itself, the spread its error,
 # if the three do not converge monotonically)

@@ -254,14 +254,9 @@ strips_row() {
     kfe) || exit 1
   ke=$(HINGE2D_ANGLE=$angle HINGE2D_DIR=$out/fe "$HINGE2D" "$@" elastic 4 \
     0.3 | kfe) || exit 1
-  {
-    case_entry paper $plugin "$params" "$PAPER"
-    case_entry real $plugin "$params" \
-      "notch: beam, junctions: elastic, section: plane_stress"
-  } | scene_run 1 0.01 0.01 stiffness || exit 1
-  kp=$(sed -n 2p "$out/fe/run/paper.csv" | cut -d, -f2)
-  kz=$(sed -n 2p "$out/fe/run/real.csv" | cut -d, -f2)
-  awk -v s="$label" -v r=$kr -v e=$ke -v p=$kp -v z=$kz 'BEGIN {
+  set -- $(k_pair $plugin "$params")
+  [ $# -eq 2 ] || exit 1
+  awk -v s="$label" -v r=$kr -v e=$ke -v p=$1 -v z=$2 'BEGIN {
     printf "| %s | %.6g | %.6g | %+.2f %% | %+.2f %% | %+.2f %% |\n",
       s, r, e, 100 * (p / r - 1), 100 * (p / e - 1), 100 * (z / e - 1) }'
 }
